@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(flatslide VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings are errors in our own code only (flatslide_warnings is linked by
+# every target we write; system headers stay outside it).
+add_library(flatslide_warnings INTERFACE)
+target_compile_options(flatslide_warnings INTERFACE -Wall -Wextra -Werror)
+
+find_package(mujoco 2.2 REQUIRED)
+# Debian's mujoco target names /usr/include/libqhull_r/ as an include
+# directory; it exists only with libqhull-dev. Keep just the real one.
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "/usr/include")
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+# flatslide_test(NAME SOURCES... LIBS ... [LABELS ...]): one gtest binary.
+function(flatslide_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main flatslide_warnings)
+  target_compile_definitions(${name} PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(T_LABELS)
+    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+# Components, in dependency order. A folder is added once it exists.
+foreach(dir
+    common/geometry common/scene common/config common/task common/sim
+    common/masks common/env common/scenegen common/expert tools)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+# Tests mirror the components: tests/<component>/CMakeLists.txt.
+file(GLOB test_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tests/*)
+foreach(dir ${test_dirs})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

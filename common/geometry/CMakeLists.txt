@@ -1,0 +1,3 @@
+add_library(flatslide_geometry src/geometry.cc)
+target_include_directories(flatslide_geometry PUBLIC include)
+target_link_libraries(flatslide_geometry PRIVATE flatslide_warnings)

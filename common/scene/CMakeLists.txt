@@ -1,0 +1,3 @@
+add_library(flatslide_scene src/scene.cc)
+target_include_directories(flatslide_scene PUBLIC include)
+target_link_libraries(flatslide_scene PUBLIC flatslide_geometry PRIVATE flatslide_warnings)
