@@ -40,9 +40,15 @@ function(flatslide_test name)
 endfunction()
 
 # Components, in dependency order. A folder is added once it exists.
-foreach(dir
+# FLATSLIDE_ONLY (a list of folders) builds a subset, for work in progress.
+set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")
+set(components
     common/geometry common/scene common/config common/task common/sim
-    common/masks common/env common/scenegen common/expert tools)
+    common/masks common/env common/scenegen common/render common/expert tools)
+if(FLATSLIDE_ONLY)
+  set(components ${FLATSLIDE_ONLY})
+endif()
+foreach(dir ${components})
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
@@ -51,6 +57,10 @@ endforeach()
 # Tests mirror the components: tests/<component>/CMakeLists.txt.
 file(GLOB test_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tests/*)
 foreach(dir ${test_dirs})
+  get_filename_component(name ${dir} NAME)
+  if(FLATSLIDE_ONLY AND NOT "common/${name}" IN_LIST FLATSLIDE_ONLY AND NOT name IN_LIST FLATSLIDE_ONLY)
+    continue()
+  endif()
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,0 +1,75 @@
+// Internal state of a Simulator, shared by its source files.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "flatslide/simulator.h"
+#include "mj_model.h"
+
+namespace flatslide {
+
+namespace sim_internal {
+
+// Where one object lives in the MuJoCo model.
+struct ObjectSlot {
+  int body = -1;
+  int qpos = -1;        // 7 values: position (m), quaternion (w x y z)
+  int dof = -1;         // 6 values: linear (m/s), angular (rad/s)
+  int geom_begin = 0;   // its geoms are [geom_begin, geom_end)
+  int geom_end = 0;
+  double mass = 0;      // kg
+  double radius = 0;    // m, footprint circumradius about the centroid
+  double half_thickness = 0;  // m
+  std::vector<int> contype;      // as compiled, restored on waking
+  std::vector<int> conaffinity;
+};
+
+// References the pad follows, in the table frame.
+struct PadTarget {
+  Vec2 xy;              // m
+  Vec2 velocity;        // m/s, feed-forward for the joint damping
+  double z = 0.3;       // m, pad centre height reference
+};
+
+}  // namespace sim_internal
+
+struct Simulator::Impl {
+  SimConfig config;
+  Scene scene;
+  sim_internal::ModelPtr model;
+  sim_internal::DataPtr data;
+  std::vector<sim_internal::ObjectSlot> slots;
+  std::array<int, 3> pusher_qpos{};  // x, y, z
+  std::array<int, 3> pusher_dof{};
+  std::vector<bool> asleep;   // collisions off, gravity cancelled
+  std::vector<bool> frozen;   // fell far below the table: out of the simulation
+  sim_internal::PadTarget pad;
+
+  Impl(const SimConfig& c, const Scene& s);
+  void index_model();
+
+  // Pose and height of object i from qpos.
+  ObjectState object_state(int i) const;
+  Vec2 object_xy(int i) const;
+  double object_speed(int i) const;  // m/s
+  double object_spin(int i) const;   // rad/s
+
+  // One physics step with the pad controller applied.
+  void step();
+  // Steps until every awake object is still (PusherConfig settle_*) or the
+  // cap is reached; returns steps taken.
+  int settle();
+
+  // Sleeping (see sleep.cc).
+  void set_asleep(int i, bool sleep);
+  void sleep_outside(Vec2 path_start, Vec2 path_end, int pressed);
+  void wake_touched();
+  void wake_all();
+  void freeze_fallen();
+
+  void park_pad();
+  int warning_count(int kind) const { return data->warning[kind].number; }
+};
+
+}  // namespace flatslide

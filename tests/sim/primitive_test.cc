@@ -1,0 +1,149 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "flatslide/simulator.h"
+#include "sim_fixtures.h"
+
+namespace flatslide {
+namespace {
+
+using testing::make_object;
+using testing::one_object_scene;
+
+constexpr double kPi = std::numbers::pi;
+
+class ShapeFollowsPusher : public ::testing::TestWithParam<ShapeKind> {};
+
+TEST_P(ShapeFollowsPusher, ObjectEndsWithinFewMillimetresOfThePadPath) {
+  for (double angle : {0.0, kPi / 2, 3 * kPi / 4}) {
+    Simulator sim(SimConfig{}, one_object_scene(GetParam(), -0.03, -0.03, 0.4));
+    const ObjectState before = sim.object_states()[0];
+    const PrimitiveReport r = sim.slide({/*object=*/0, /*distance=*/0.10, angle});
+    ASSERT_TRUE(r.executed) << r.rejected_reason;
+    EXPECT_TRUE(r.warnings.empty());
+    const ObjectState after = sim.object_states()[0];
+    const double ex = after.pose.x - (before.pose.x + 0.10 * std::cos(angle));
+    const double ey = after.pose.y - (before.pose.y + 0.10 * std::sin(angle));
+    EXPECT_LT(std::hypot(ex, ey), 0.004) << shape_name(GetParam()) << " angle " << angle;
+    EXPECT_LT(std::abs(after.pose.yaw - before.pose.yaw), 0.05);
+    EXPECT_FALSE(after.fell);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllShapes, ShapeFollowsPusher, ::testing::ValuesIn(kAllShapeKinds),
+                         [](const auto& info) { return std::string(shape_name(info.param)); });
+
+// Slides an object along +x so its centroid ends `end_offset` metres from
+// the x_max edge (positive: past the edge) and returns its final state.
+ObjectState slide_to_edge(ShapeKind kind, double end_offset) {
+  const TableSpec table;
+  const double start_x = table.size_x / 2 - 0.10;
+  Simulator sim(SimConfig{}, one_object_scene(kind, start_x, 0.0));
+  const double x0 = sim.object_states()[0].pose.x;
+  sim.slide({0, table.size_x / 2 + end_offset - x0, 0.0});
+  return sim.object_states()[0];
+}
+
+TEST(FallTest, ObjectWithCentreOfMassOnTheTableStays) {
+  for (ShapeKind kind : kAllShapeKinds) {
+    const ObjectState s = slide_to_edge(kind, -0.008);
+    EXPECT_FALSE(s.fell) << shape_name(kind);
+    EXPECT_GT(s.z, 0.0) << shape_name(kind);
+  }
+}
+
+TEST(FallTest, ObjectWithCentreOfMassPastTheEdgeFalls) {
+  for (ShapeKind kind : kAllShapeKinds) {
+    EXPECT_TRUE(slide_to_edge(kind, 0.008).fell) << shape_name(kind);
+  }
+}
+
+TEST(ReachTest, PressPointOutOfReachIsRejectedAndChangesNothing) {
+  SimConfig config;
+  config.workspace.robot_base = {0.0, -0.7};  // far away: nothing in reach
+  Simulator sim(config, one_object_scene(ShapeKind::kRectangle, 0.0, 0.0));
+  const SimState before = sim.save();
+  const PrimitiveReport r = sim.slide({0, 0.1, 0.0});
+  EXPECT_FALSE(r.executed);
+  EXPECT_NE(r.rejected_reason.find("beyond the usable reach"), std::string::npos);
+  EXPECT_EQ(sim.save().qpos, before.qpos);
+}
+
+TEST(ReachTest, PathLeavingTheReachIsClippedToStayInside) {
+  SimConfig config;
+  Simulator sim(config, one_object_scene(ShapeKind::kRectangle, 0.0, 0.0));
+  const PrimitiveReport r = sim.slide({0, 0.15, kPi / 2});  // toward y_max, away from base
+  ASSERT_TRUE(r.executed);
+  const double end_reach = norm(r.path_end - config.workspace.robot_base);
+  if (r.clipped) {
+    EXPECT_NEAR(end_reach, config.workspace.usable_reach(), 1e-9);
+  } else {
+    EXPECT_LE(end_reach, config.workspace.usable_reach());
+  }
+  config.workspace.reach_radius = 0.30;  // now the path must be clipped
+  Simulator near(config, one_object_scene(ShapeKind::kRectangle, 0.0, 0.0));
+  const PrimitiveReport c = near.slide({0, 0.15, kPi / 2});
+  ASSERT_TRUE(c.executed);
+  EXPECT_TRUE(c.clipped);
+  EXPECT_NEAR(norm(c.path_end - config.workspace.robot_base), 0.28, 1e-9);
+  EXPECT_LT(c.executed_distance, 0.15);
+}
+
+TEST(PrimitiveTest, DistanceIsClampedToTheConfiguredMaximum) {
+  Simulator sim(SimConfig{}, one_object_scene(ShapeKind::kDisc, -0.1, 0.0));
+  const PrimitiveReport r = sim.slide({0, 1.0, 0.0});
+  EXPECT_DOUBLE_EQ(r.executed_distance, SimConfig{}.primitive.d_max);
+}
+
+TEST(PrimitiveTest, NonFiniteArgumentsAreRejected) {
+  Simulator sim(SimConfig{}, one_object_scene(ShapeKind::kDisc, 0.0, 0.0));
+  EXPECT_FALSE(sim.slide({0, std::nan(""), 0.0}).executed);
+  EXPECT_FALSE(sim.slide({0, 0.1, INFINITY}).executed);
+  EXPECT_FALSE(sim.slide({3, 0.1, 0.0}).executed);
+  EXPECT_FALSE(sim.press_and_drag({{NAN, 0.0}, 0.1, 0.0}).executed);
+}
+
+TEST(PrimitiveTest, SlidingOneObjectShovesTheNeighbourInItsPath) {
+  Scene scene;
+  scene.objects.push_back(make_object(ShapeKind::kRectangle, -0.10, 0.0));
+  scene.objects.push_back(make_object(ShapeKind::kRectangle, -0.03, 0.0));
+  Simulator sim(SimConfig{}, scene);
+  sim.slide({0, 0.10, 0.0});
+  const auto s = sim.object_states();
+  EXPECT_GT(s[1].pose.x, 0.0);  // pushed forward by at least 3 cm
+  EXPECT_FALSE(s[1].fell);
+}
+
+TEST(PrimitiveTest, PressOnAnObjectAwayFromItsCentreDragsIt) {
+  Simulator sim(SimConfig{}, one_object_scene(ShapeKind::kRectangle, 0.0, 0.0));
+  const PrimitiveReport r = sim.press_and_drag({{0.01, 0.005}, 0.08, 0.0});
+  EXPECT_EQ(r.pressed_object, 0);
+  EXPECT_NEAR(sim.object_states()[0].pose.x, 0.08, 0.005);
+}
+
+TEST(PrimitiveTest, PressOnEmptyTableMovesNothingFarAway) {
+  Simulator sim(SimConfig{}, one_object_scene(ShapeKind::kRectangle, 0.12, 0.0));
+  const ObjectState before = sim.object_states()[0];
+  const PrimitiveReport r = sim.press_and_drag({{-0.12, 0.0}, 0.05, 0.0});
+  EXPECT_TRUE(r.executed);
+  EXPECT_EQ(r.pressed_object, -1);
+  EXPECT_NEAR(sim.object_states()[0].pose.x, before.pose.x, 1e-4);
+}
+
+TEST(WarningTest, ContactBufferOverflowIsReported) {
+  SimConfig config;
+  config.physics.nconmax = 4;
+  Scene scene;
+  for (int i = 0; i < 4; ++i) {
+    scene.objects.push_back(make_object(ShapeKind::kDisc, -0.15 + 0.09 * i, 0.0));
+  }
+  Simulator sim(config, scene);
+  const PrimitiveReport r = sim.slide({0, 0.05, 0.0});
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("contact buffer full"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace flatslide
