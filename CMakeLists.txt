@@ -44,7 +44,7 @@ endfunction()
 set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")
 set(components
     common/geometry common/scene common/config common/task common/sim
-    common/masks common/env common/scenegen common/render common/expert tools)
+    common/masks common/env common/scenegen common/render common/expert tools bench)
 if(FLATSLIDE_ONLY)
   set(components ${FLATSLIDE_ONLY})
 endif()

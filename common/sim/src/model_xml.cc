@@ -29,8 +29,8 @@ void write_options(std::ostream& os, const SimConfig& config) {
 
 void write_table(std::ostream& os, const SimConfig& config, const TableSpec& table) {
   os << "<geom name='table' type='box' pos='0 0 -0.02' size='" << table.size_x / 2 << ' '
-     << table.size_y / 2 << " 0.02' contype='" << kBodyBit << "' conaffinity='"
-     << (kBodyBit | kPadBit) << "' friction='" << config.physics.table_friction
+     << table.size_y / 2 << " 0.02' contype='" << kTableBit << "' conaffinity='"
+     << (kTableBit | kPadBit) << "' friction='" << config.physics.table_friction
      << " 0.005 0.0001' rgba='0.8 0.7 0.55 1'/>\n";
 }
 
@@ -54,8 +54,8 @@ void write_edges(std::ostream& os, const ObjectSpec& object, double friction) {
     const Vec2 a = inner[i];
     const Vec2 b = inner[(i + 1) % inner.size()];
     os << "  <geom type='capsule' fromto='" << a.x << ' ' << a.y << " 0 " << b.x << ' ' << b.y
-       << " 0' size='" << r << "' contype='" << kBodyBit << "' conaffinity='"
-       << (kBodyBit | kPadBit) << "' friction='" << friction << " 0.005 0.0001'/>\n";
+       << " 0' size='" << r << "' contype='" << (kTableBit | kObjectBit) << "' conaffinity='"
+       << (kObjectBit | kPadBit) << "' friction='" << friction << " 0.005 0.0001'/>\n";
   }
   const double s = plate_half_side(object.shape);
   os << "  <geom type='box' pos='0 0 " << r - kPlateHalfHeight << "' size='" << s << ' ' << s
@@ -73,8 +73,8 @@ void write_object(std::ostream& os, const SimConfig& config, const ObjectSpec& o
      << mp.iyy << ' ' << mp.izz << ' ' << mp.ixy << " 0 0'/>\n";
   if (is_box(object.shape)) {
     os << "  <geom type='box' size='" << object.shape.size_a / 2 << ' '
-       << object.shape.size_b / 2 << ' ' << h / 2 << "' contype='" << kBodyBit
-       << "' conaffinity='" << (kBodyBit | kPadBit) << "' friction='"
+       << object.shape.size_b / 2 << ' ' << h / 2 << "' contype='" << (kTableBit | kObjectBit)
+       << "' conaffinity='" << (kObjectBit | kPadBit) << "' friction='"
        << config.physics.table_friction << " 0.005 0.0001'/>\n";
   } else {
     write_edges(os, object, config.physics.table_friction);

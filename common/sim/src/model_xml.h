@@ -8,15 +8,19 @@
 
 namespace flatslide::sim_internal {
 
-// Collision bits. Table, object edges and boxes collide with each other
-// (bit 0); the pad collides with the table, object edges and boxes and with
-// the top plates (bit 1). A top plate collides only with the pad.
-inline constexpr int kBodyBit = 1;
+// Collision bits. Bit 0: table contact (the table; rectangles; capsule
+// edges of polygon objects). Bit 1: the pad. Bit 2: object against object
+// (capsule edges; rectangles). The top plate of a polygon object collides
+// only with the pad. (Corner spheres in place of capsules on the table halve
+// the contacts but lose the support along the table edge: objects with the
+// centre of mass on the table tipped over. Capsules it is.)
+inline constexpr int kTableBit = 1;
 inline constexpr int kPadBit = 2;
+inline constexpr int kObjectBit = 4;
+inline constexpr double kPlateHalfHeight = 0.001;  // m
 
 inline constexpr double kSpawnLift = 0.0005;   // m above the table at spawn
 inline constexpr double kPusherMass = 0.3;     // kg
-inline constexpr double kPlateHalfHeight = 0.001;  // m
 
 // Mass properties of an object, from its footprint prism (exact).
 struct MassProperties {
@@ -25,8 +29,8 @@ struct MassProperties {
 };
 MassProperties mass_properties(const ObjectSpec& object);
 
-// Half-side (m) of the square top plate the pad presses on, centred on the
-// centroid and inside the capsule edges.
+// Half-side (m) of the square top plate of a polygon object: centred on the
+// centroid, inside the capsule edges; it gives the pad a flat top.
 double plate_half_side(const ShapeSpec& shape);
 
 // Names used in the XML: object i's body is "obj<i>", pusher joints

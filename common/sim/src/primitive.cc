@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kApproachGap = 0.003;  // m, pad bottom above the top at approach
 constexpr double kPressSink = 0.01;     // m, pad reference below the top
-constexpr double kDescendTime = 0.03;   // s, before the press hold starts
+constexpr double kDescendTime = 0.02;   // s, before the press hold starts
 constexpr double kLiftClearance = 0.005;  // m, pad bottom above the top to park
 constexpr double kLiftCap = 0.2;        // s
 
@@ -81,6 +81,8 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
   const double dt = s.model->opt.timestep;
   const double pad_half = p.pad_height / 2;
   int steps = 0;
+  s.solver_iterations = 0;
+  s.max_contacts = 0;
 
   // Approach: the arm moves in free space above the clutter; kinematic.
   s.data->qpos[s.pusher_qpos[0]] = start.x;
@@ -88,7 +90,7 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
   s.data->qpos[s.pusher_qpos[2]] = top + pad_half + kApproachGap;
   for (int a = 0; a < 3; ++a) s.data->qvel[s.pusher_dof[a]] = 0;
   s.pad = {start, {}, top + pad_half - kPressSink};
-  s.sleep_outside(start, report.path_end, report.pressed_object);
+  s.sleep_all_but(report.pressed_object);
 
   // Press: descend until the force saturates, then hold.
   const int press_steps = static_cast<int>(std::ceil((kDescendTime + p.hold_time) / dt));
@@ -121,6 +123,8 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
   s.freeze_fallen();
 
   report.mj_steps = steps;
+  report.mean_solver_iterations = steps > 0 ? double(s.solver_iterations) / steps : 0;
+  report.max_contacts = s.max_contacts;
   for (int k = 0; k < mjNWARNING; ++k) {
     const int raised = s.warning_count(k) - before[k];
     if (raised > 0) report.warnings.push_back(std::string(warning_text(k)) + " x" +

@@ -44,7 +44,11 @@ struct Simulator::Impl {
   std::array<int, 3> pusher_dof{};
   std::vector<bool> asleep;   // collisions off, gravity cancelled
   std::vector<bool> frozen;   // fell far below the table: out of the simulation
+  std::vector<Rect> sleeper_bounds;  // table frame, footprint box when put to sleep
+  std::vector<Rect> awake_bounds;    // scratch for wake_touched
   sim_internal::PadTarget pad;
+  long solver_iterations = 0;  // summed over steps, for PrimitiveReport
+  int max_contacts = 0;
 
   Impl(const SimConfig& c, const Scene& s);
   void index_model();
@@ -52,6 +56,7 @@ struct Simulator::Impl {
   // Pose and height of object i from qpos.
   ObjectState object_state(int i) const;
   Vec2 object_xy(int i) const;
+  Polygon current_footprint(int i) const;  // table frame, at its pose now
   double object_speed(int i) const;  // m/s
   double object_spin(int i) const;   // rad/s
 
@@ -63,7 +68,7 @@ struct Simulator::Impl {
 
   // Sleeping (see sleep.cc).
   void set_asleep(int i, bool sleep);
-  void sleep_outside(Vec2 path_start, Vec2 path_end, int pressed);
+  void sleep_all_but(int pressed);
   void wake_touched();
   void wake_all();
   void freeze_fallen();

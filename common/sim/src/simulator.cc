@@ -14,6 +14,11 @@ constexpr double kParkHeight = 0.3;   // m, pad centre height when idle
 constexpr double kFallDepth = -0.01;  // m, COM below this height: fell
 constexpr double kFallTilt = 0.3;     // rad, off the table and tilted: fell
 
+// MuJoCo's default warning handler prints and appends to MUJOCO_LOG.TXT in
+// the working directory. Warnings are counted in mjData::warning and reported
+// per primitive (PrimitiveReport::warnings), so the handler stays quiet.
+void quiet_warning(const char*) {}
+
 double circumradius(const Polygon& poly) {
   double r = 0;
   for (const Vec2& p : poly) r = std::max(r, norm(p));
@@ -24,11 +29,13 @@ double circumradius(const Polygon& poly) {
 Simulator::Impl::Impl(const SimConfig& c, const Scene& s)
     : config(c), scene(s), model(sim_internal::load_model_from_string(
                                  sim_internal::scene_xml(c, s))) {
+  mju_user_warning = quiet_warning;
   data.reset(mj_makeData(model.get()));
   if (!data) throw std::runtime_error("MuJoCo could not allocate mjData");
   index_model();
   asleep.assign(slots.size(), false);
   frozen.assign(slots.size(), false);
+  sleeper_bounds.assign(slots.size(), Rect{});
   park_pad();
   mj_forward(model.get(), data.get());
 }
@@ -100,6 +107,8 @@ void Simulator::Impl::step() {
   const double fz = std::clamp(kz * (pad.z - q[pusher_qpos[2]]), -p.press_force, p.press_force);
   f[pusher_dof[2]] = fz - model->opt.gravity[2] * sim_internal::kPusherMass;
   mj_step(model.get(), data.get());
+  solver_iterations += data->solver_iter;
+  max_contacts = std::max(max_contacts, data->ncon);
   wake_touched();
   freeze_fallen();
 }

@@ -1,6 +1,7 @@
-// Sleeping: objects far from the pusher's path are taken out of collision
-// and gravity while a primitive runs, and woken when anything awake comes
-// within PhysicsConfig::wake_distance. MuJoCo 2.2 has no sleeping of its own.
+// Sleeping: while a primitive runs, every object but the pressed one is
+// taken out of collision and gravity, and woken as soon as the bounding box
+// of anything awake (the pad, an awake object) comes within
+// PhysicsConfig::wake_distance of its bounding box; checked every step. MuJoCo 2.2 has no sleeping of its own.
 // A sleeping object has zero velocity, no contacts and no net force, so it
 // stays exactly where it was.
 #include <cmath>
@@ -29,43 +30,41 @@ void Simulator::Impl::set_asleep(int i, bool sleep) {
   asleep[i] = sleep;
 }
 
-void Simulator::Impl::sleep_outside(Vec2 path_start, Vec2 path_end, int pressed) {
+Polygon Simulator::Impl::current_footprint(int i) const {
+  return world_footprint(scene.objects[i].shape, object_state(i).pose);
+}
+
+void Simulator::Impl::sleep_all_but(int pressed) {
   if (!config.physics.sleep_far_objects) return;
-  // Awake: the pressed object and anything whose bounding circle comes
-  // within wake_distance of the capsule swept by the pressed object (or the
-  // pad, when nothing is pressed) along the path.
-  const double sweep_radius =
-      pressed >= 0 ? slots[pressed].radius : config.pusher.pad_size * std::sqrt(0.5);
   for (size_t i = 0; i < slots.size(); ++i) {
     const int k = static_cast<int>(i);
     if (frozen[i] || k == pressed) continue;
-    const double gap = point_segment_distance(object_xy(k), path_start, path_end) -
-                       sweep_radius - slots[i].radius;
-    set_asleep(k, gap > config.physics.wake_distance);
+    set_asleep(k, true);
+    sleeper_bounds[i] = bounding_rect(current_footprint(k));
   }
+  wake_touched();
 }
 
 void Simulator::Impl::wake_touched() {
   if (!config.physics.sleep_far_objects) return;
   const double wake = config.physics.wake_distance;
+  // Bounding boxes of everything awake: the pad and the awake objects.
+  awake_bounds.clear();
   const Vec2 pad_xy{data->qpos[pusher_qpos[0]], data->qpos[pusher_qpos[1]]};
-  const double pad_radius = config.pusher.pad_size * std::sqrt(0.5);
-  // Repeat until no more wake: a woken object may wake its neighbours.
-  for (bool changed = true; changed;) {
-    changed = false;
+  const double h = config.pusher.pad_size / 2;
+  awake_bounds.push_back({pad_xy.x - h, pad_xy.x + h, pad_xy.y - h, pad_xy.y + h});
+  for (size_t i = 0; i < slots.size(); ++i) {
+    if (!asleep[i] && !frozen[i]) {
+      awake_bounds.push_back(bounding_rect(current_footprint(static_cast<int>(i))));
+    }
+  }
+  // A sleeper near anything awake wakes, and may wake its own neighbours.
+  for (size_t next = 0; next < awake_bounds.size(); ++next) {
+    const Rect awake = awake_bounds[next];
     for (size_t j = 0; j < slots.size(); ++j) {
-      if (!asleep[j] || frozen[j]) continue;
-      const Vec2 pj = object_xy(static_cast<int>(j));
-      bool touch = norm(pj - pad_xy) < slots[j].radius + pad_radius + wake;
-      for (size_t i = 0; i < slots.size() && !touch; ++i) {
-        if (asleep[i] || frozen[i]) continue;
-        touch = norm(pj - object_xy(static_cast<int>(i))) <
-                slots[i].radius + slots[j].radius + wake;
-      }
-      if (touch) {
-        set_asleep(static_cast<int>(j), false);
-        changed = true;
-      }
+      if (!asleep[j] || frozen[j] || !rects_overlap(awake, sleeper_bounds[j], wake)) continue;
+      set_asleep(static_cast<int>(j), false);
+      awake_bounds.push_back(sleeper_bounds[j]);
     }
   }
 }

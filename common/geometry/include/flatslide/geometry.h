@@ -86,6 +86,10 @@ bool convex_overlap(const Polygon& a, const Polygon& b, double margin = 0);
 // Whether the polygon is convex and counter-clockwise.
 bool is_convex_ccw(const Polygon& poly);
 
+// Convex hull, counter-clockwise, without collinear points (monotone chain).
+// Fewer than 3 distinct points come back as given (deduplicated).
+Polygon convex_hull(std::vector<Vec2> points);
+
 // Distance from p to the segment [a, b].
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b);
 

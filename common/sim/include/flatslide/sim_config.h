@@ -28,7 +28,7 @@ struct PusherConfig {
   double drag_accel = 1.0;          // m/s^2
   double kp = 3000.0;               // N/m, x/y stiffness toward the reference
   double damping = 77.0;            // N s/m, x/y joint damping
-  double hold_time = 0.05;          // s, before and after the drag
+  double hold_time = 0.03;          // s, before and after the drag
   double settle_speed = 0.002;      // m/s, objects count as still below this
   double settle_spin = 0.05;        // rad/s
   double settle_hold = 0.03;        // s, still for this long ends settling

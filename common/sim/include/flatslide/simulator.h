@@ -45,6 +45,8 @@ struct PrimitiveReport {
   Vec2 path_end;
   int pressed_object = -1;       // object under the pad, -1 for none
   int mj_steps = 0;              // physics steps taken
+  double mean_solver_iterations = 0;  // constraint solver iterations per step
+  int max_contacts = 0;          // most contacts in one step
   std::vector<std::string> warnings;  // MuJoCo warnings raised (text)
   bool unstable = false;         // bad numbers: the physics state is void
 };

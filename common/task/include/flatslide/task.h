@@ -34,14 +34,26 @@ struct ObjectState {
   bool fell = false;   // fell off the table (simulator's rule)
 };
 
+// The task's view of one object. Fractions are of the footprint area.
 struct ObjectStatus {
-  double overhang_fraction = 0;            // area off the table / area
-  std::array<double, 4> overhang_past{};   // fraction beyond each Edge
+  bool target = false;                     // copied from the scene
+  bool fell = false;                       // copied from the ObjectState
+  double overhang_fraction = 0;            // area off the table rectangle / area
+  std::array<double, 4> overhang_past{};   // fraction beyond each Edge's line
   bool com_inside = false;                 // COM >= com_margin inside table
-  bool reachable = false;                  // grasp point within usable reach
+  // Grasp point = centroid of the footprint part beyond an edge, within
+  // workspace.usable_reach() of workspace.robot_base. When graspable, judged
+  // for grasp_edge; otherwise for the graspable edge the object overhangs
+  // most (false when it overhangs no graspable edge).
+  bool reachable = false;
   bool graspable = false;                  // target meeting all conditions
   int grasp_edge = -1;                     // Edge index used, -1 if none
-  double goal_distance = 0;                // m, to the nearest goal line
+  // m, from the centroid to the goal set: the union over graspable edges of
+  // the side of the table rectangle shrunk by com_margin (the segment at
+  // com_margin inside that edge, between the shrunk rectangle's corners),
+  // i.e. the farthest-out places the centroid may take. +infinity when the
+  // table has no graspable edge. The "goal position" of the extra reward.
+  double goal_distance = 0;
 };
 
 struct TaskStatus {
@@ -52,8 +64,18 @@ struct TaskStatus {
 };
 
 // Judges every object. `states[i]` belongs to `scene.objects[i]` (shape and
-// target flag are read from the scene; poses from `states`).
+// target flag are read from the scene; poses from `states`; scene poses are
+// ignored). An object is graspable when it is a target, did not fall, and
+// for some graspable edge e (table.graspable[e]): overhang_past[e] >=
+// min_overhang_fraction, com_inside, and the grasp point beyond e is
+// reachable; grasp_edge is the qualifying edge with the largest overhang
+// (lowest index on ties). all_targets_graspable needs at least one target.
+// Throws std::invalid_argument when the sizes of scene.objects and states
+// differ. Pure function, thread-safe; about 1 us per object.
 TaskStatus evaluate_task(const Scene& scene, const std::vector<ObjectState>& states,
                          const WorkspaceConfig& workspace, const TaskConfig& task);
+
+// m, from table-frame point p to the goal set of ObjectStatus::goal_distance.
+double goal_distance(const TableSpec& table, double com_margin, Vec2 p);
 
 }  // namespace flatslide

@@ -1,0 +1,178 @@
+// Speed and accuracy of the sliding primitive.
+//
+// Speed: CPU seconds per primitive (single thread) with the default
+// settings on random scenes of 3, 6 and 9 objects, random primitives.
+// Accuracy: every primitive is replayed from the same start state with a
+// 1 ms timestep, 100 solver iterations and no sleeping (the reference); the
+// object position error after the primitive and the disagreements on which
+// objects fell are reported.
+//
+// Usage: sim_bench [--scenes N] [--primitives M] [--seed S]
+#include <time.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "flatslide/scenegen.h"
+#include "flatslide/simulator.h"
+
+namespace flatslide {
+namespace {
+
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+struct Options {
+  int scenes = 6;
+  int primitives = 5;
+  uint64_t seed = 7;
+  SimConfig config;  // the settings under test; defaults unless overridden
+};
+
+struct Figures {
+  double cpu_s = 0;
+  int primitives = 0;
+  int steps = 0;
+  double max_dev_mm = 0;
+  double sum_dev_mm = 0;
+  int dev_count = 0;
+  int fall_mismatches = 0;
+  double solver_iterations = 0;
+  int max_contacts = 0;
+};
+
+// The same primitive settings, integrated accurately.
+SimConfig reference_config(SimConfig c) {
+  c.physics.timestep = 0.001;
+  c.physics.solver_iterations = 100;
+  c.physics.sleep_far_objects = false;
+  return c;
+}
+
+// Compares the default run with the reference from the same start state.
+void compare(const std::vector<ObjectState>& fast, const std::vector<ObjectState>& ref,
+             Figures& f) {
+  for (size_t i = 0; i < fast.size(); ++i) {
+    if (fast[i].fell != ref[i].fell) ++f.fall_mismatches;
+    if (fast[i].fell || ref[i].fell) continue;
+    const double dev = 1000 * std::hypot(fast[i].pose.x - ref[i].pose.x,
+                                         fast[i].pose.y - ref[i].pose.y);
+    if (std::getenv("SIM_BENCH_VERBOSE") && dev > 3) {
+      std::fprintf(stderr, "  object %zu deviates %.2f mm (fast %.4f %.4f %.3f z %.4f, ref %.4f %.4f %.3f z %.4f)\n",
+                   i, dev, fast[i].pose.x, fast[i].pose.y, fast[i].pose.yaw, fast[i].z,
+                   ref[i].pose.x, ref[i].pose.y, ref[i].pose.yaw, ref[i].z);
+    }
+    f.max_dev_mm = std::max(f.max_dev_mm, dev);
+    f.sum_dev_mm += dev;
+    ++f.dev_count;
+  }
+}
+
+Figures run(int n_objects, const Options& o) {
+  Figures f;
+  std::mt19937_64 rng(o.seed + n_objects);
+  std::uniform_real_distribution<double> dist(0.02, 0.15), angle(-M_PI, M_PI);
+  const SimConfig& config = o.config;
+  for (int s = 0; s < o.scenes; ++s) {
+    const Scene scene = random_scene(TableSpec{}, config.workspace, SceneGenConfig{},
+                                     n_objects, std::max(1, n_objects / 3),
+                                     o.seed * 1000 + n_objects * 100 + s);
+    Simulator sim(config, scene);
+    Simulator ref(reference_config(config), scene);
+    for (int p = 0; p < o.primitives; ++p) {
+      std::vector<int> candidates;
+      for (int i = 0; i < n_objects; ++i) {
+        if (!sim.object_states()[i].fell) candidates.push_back(i);
+      }
+      if (candidates.empty()) break;
+      const SlideAction a{candidates[rng() % candidates.size()], dist(rng), angle(rng)};
+      const SimState start = sim.save();
+      const double t0 = cpu_seconds();
+      const PrimitiveReport r = sim.slide(a);
+      f.cpu_s += cpu_seconds() - t0;
+      if (!r.executed) continue;
+      ++f.primitives;
+      f.steps += r.mj_steps;
+      f.solver_iterations += r.mean_solver_iterations * r.mj_steps;
+      f.max_contacts = std::max(f.max_contacts, r.max_contacts);
+      if (std::getenv("SIM_BENCH_VERBOSE")) {
+        std::fprintf(stderr, "n=%d scene %d primitive %d: object %d d %.3f theta %.2f\n", n_objects, s,
+                     p, a.object, a.distance, a.angle);
+      }
+      ref.restore(start);
+      ref.slide(a);
+      compare(sim.object_states(), ref.object_states(), f);
+    }
+  }
+  return f;
+}
+
+int parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::printf("usage: sim_bench [--scenes N] [--primitives M] [--seed S]\n"
+                  "                 [--timestep S] [--sleep 0|1] [--drag-speed M_S] [--drag-accel M_S2]\n"
+                  "Primitives per CPU second at 3/6/9 objects and the deviation of the\n"
+                  "default physics from a 1 ms reference; last line is JSON.\n");
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "sim_bench: %s needs a value\n", a.c_str());
+      return 2;
+    }
+    const char* v = argv[++i];
+    if (a == "--scenes") o.scenes = std::atoi(v);
+    else if (a == "--primitives") o.primitives = std::atoi(v);
+    else if (a == "--seed") o.seed = std::strtoull(v, nullptr, 10);
+    else if (a == "--timestep") o.config.physics.timestep = std::atof(v);
+    else if (a == "--sleep") o.config.physics.sleep_far_objects = std::atoi(v) != 0;
+    else if (a == "--drag-speed") o.config.pusher.drag_speed = std::atof(v);
+    else if (a == "--drag-accel") o.config.pusher.drag_accel = std::atof(v);
+    else {
+      std::fprintf(stderr, "sim_bench: unknown option %s (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  using namespace flatslide;
+  Options o;
+  if (const int rc = parse(argc, argv, o); rc >= 0) return rc;
+  double rate[3] = {};
+  Figures total;
+  const int counts[3] = {3, 6, 9};
+  for (int c = 0; c < 3; ++c) {
+    const Figures f = run(counts[c], o);
+    rate[c] = f.primitives / f.cpu_s;
+    std::printf("n=%d: %d primitives, %.1f ms CPU each, %.0f steps each (%.1f solver "
+                "iterations, at most %d contacts), %.1f/s; max dev %.2f mm, mean %.3f mm, "
+                "fall mismatches %d\n",
+                counts[c], f.primitives, 1000 * f.cpu_s / f.primitives,
+                double(f.steps) / f.primitives, f.solver_iterations / f.steps, f.max_contacts,
+                rate[c], f.max_dev_mm,
+                f.sum_dev_mm / std::max(1, f.dev_count), f.fall_mismatches);
+    total.max_dev_mm = std::max(total.max_dev_mm, f.max_dev_mm);
+    total.sum_dev_mm += f.sum_dev_mm;
+    total.dev_count += f.dev_count;
+    total.fall_mismatches += f.fall_mismatches;
+  }
+  std::printf("{\"primitives_per_cpu_s_n3\": %.1f, \"primitives_per_cpu_s_n6\": %.1f, "
+              "\"primitives_per_cpu_s_n9\": %.1f, \"max_dev_mm\": %.3f, \"mean_dev_mm\": %.4f, "
+              "\"fall_mismatches\": %d}\n",
+              rate[0], rate[1], rate[2], total.max_dev_mm,
+              total.sum_dev_mm / std::max(1, total.dev_count), total.fall_mismatches);
+  return 0;
+}

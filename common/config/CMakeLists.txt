@@ -1,0 +1,19 @@
+# flatslide_config: YAML reading layer, the app config, scene/suite files.
+add_library(flatslide_config
+  src/yaml_fields.cc
+  src/map_reader.cc
+  src/app_config_read.cc
+  src/app_config_check.cc
+  src/app_config_write.cc
+  src/scene_file.cc)
+target_include_directories(flatslide_config
+  PUBLIC
+    include
+    # Header-only config structs of components that may not have a CMake
+    # library yet.
+    ${PROJECT_SOURCE_DIR}/common/sim/include
+    ${PROJECT_SOURCE_DIR}/common/task/include
+  PRIVATE src)
+target_link_libraries(flatslide_config
+  PUBLIC flatslide_scene yaml-cpp
+  PRIVATE flatslide_warnings)

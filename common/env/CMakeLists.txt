@@ -1,0 +1,3 @@
+add_library(flatslide_env src/env.cc)
+target_include_directories(flatslide_env PUBLIC include)
+target_link_libraries(flatslide_env PUBLIC flatslide_sim flatslide_task PRIVATE flatslide_warnings)

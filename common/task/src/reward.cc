@@ -1,0 +1,67 @@
+#include "flatslide/reward.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace flatslide {
+namespace {
+
+void check_size(const char* what, size_t got, size_t want) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("RewardTracker: ") + what + " has " +
+                                std::to_string(got) + " objects, expected " + std::to_string(want));
+  }
+}
+
+}  // namespace
+
+RewardTracker::RewardTracker(const TaskStatus& initial,
+                             const std::vector<ObjectState>& initial_states,
+                             const RewardConfig& config)
+    : config_(config) {
+  const size_t n = initial.objects.size();
+  check_size("initial_states", initial_states.size(), n);
+  for (size_t i = 0; i < n; ++i) {
+    const ObjectStatus& s = initial.objects[i];
+    target_.push_back(s.target);
+    start_goal_distance_.push_back(s.goal_distance);
+    start_positions_.push_back({initial_states[i].pose.x, initial_states[i].pose.y});
+    paid_.push_back(s.graspable);
+  }
+}
+
+double RewardTracker::extra_for(int t1, const TaskStatus& after,
+                                const std::vector<ObjectState>& after_states) const {
+  int n0 = 0;
+  int nt = 0;
+  for (size_t i = 0; i < target_.size(); ++i) {
+    if (!target_[i] || static_cast<int>(i) == t1) continue;
+    ++n0;
+    const bool closer = after.objects[i].goal_distance < start_goal_distance_[i];
+    if (closer && !after_states[i].fell) ++nt;
+  }
+  return n0 == 0 ? 0.0 : static_cast<double>(nt) / n0;
+}
+
+StepReward RewardTracker::step(const TaskStatus& before, const TaskStatus& after,
+                               const std::vector<ObjectState>& after_states) {
+  const size_t n = target_.size();
+  check_size("before", before.objects.size(), n);
+  check_size("after", after.objects.size(), n);
+  check_size("after_states", after_states.size(), n);
+  StepReward r;
+  if (config_.sparse) r.sparse = after.success() ? 0.0 : -1.0;
+  double extra = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (!target_[i] || before.objects[i].graspable || !after.objects[i].graspable) continue;
+    ++r.newly_graspable;
+    if (paid_[i]) continue;
+    paid_[i] = true;
+    extra += extra_for(static_cast<int>(i), after, after_states);
+  }
+  if (config_.extra) r.extra = extra;
+  r.total = r.sparse + config_.extra_weight * r.extra;
+  return r;
+}
+
+}  // namespace flatslide

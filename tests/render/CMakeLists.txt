@@ -1,0 +1,3 @@
+flatslide_test(render_test
+  SOURCES render_test.cc
+  LIBS flatslide_render flatslide_scenegen)

@@ -1,0 +1,164 @@
+// RewardTracker on hand-made task statuses (the reward reads only the
+// status fields target, graspable, goal_distance and the fell flags).
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "flatslide/reward.h"
+
+namespace flatslide {
+namespace {
+
+// One object's status: target flag, graspable, goal distance (m).
+struct Obj {
+  bool target;
+  bool graspable;
+  double goal_distance;
+};
+
+TaskStatus status_of(const std::vector<Obj>& objs) {
+  TaskStatus s;
+  int targets = 0;
+  bool all = true;
+  for (const Obj& o : objs) {
+    ObjectStatus os;
+    os.target = o.target;
+    os.graspable = o.graspable;
+    os.goal_distance = o.goal_distance;
+    s.objects.push_back(os);
+    targets += o.target ? 1 : 0;
+    all = all && (!o.target || o.graspable);
+  }
+  s.all_targets_graspable = targets > 0 && all;
+  return s;
+}
+
+std::vector<ObjectState> still(size_t n) { return std::vector<ObjectState>(n); }
+
+RewardConfig config(bool sparse, bool extra, double weight = 1.0) {
+  RewardConfig c;
+  c.sparse = sparse;
+  c.extra = extra;
+  c.extra_weight = weight;
+  return c;
+}
+
+// Three targets at 10 cm from their goals and one non-target.
+const TaskStatus kStart = status_of(
+    {{true, false, 0.10}, {true, false, 0.10}, {true, false, 0.10}, {false, false, 0.05}});
+// Target 0 became graspable, target 1 moved closer, target 2 farther.
+const TaskStatus kOneGraspable =
+    status_of({{true, true, 0.0}, {true, false, 0.05}, {true, false, 0.12}, {false, false, 0.01}});
+
+TEST(SparseReward, IsMinusOneWhenTheStepDoesNotSucceed) {
+  RewardTracker tracker(kStart, still(4), config(true, false));
+  const StepReward r = tracker.step(kStart, kStart, still(4));
+  EXPECT_EQ(r.sparse, -1.0);
+  EXPECT_EQ(r.total, -1.0);
+}
+
+TEST(SparseReward, IsZeroWhenEveryTargetIsGraspableAndNothingFell) {
+  const TaskStatus done = status_of({{true, true, 0.0}, {false, false, 0.1}});
+  const TaskStatus before = status_of({{true, false, 0.1}, {false, false, 0.1}});
+  RewardTracker tracker(before, still(2), config(true, false));
+  EXPECT_EQ(tracker.step(before, done, still(2)).total, 0.0);
+  TaskStatus fell = done;
+  fell.any_fell = true;
+  EXPECT_EQ(tracker.step(before, fell, still(2)).sparse, -1.0);
+}
+
+TEST(SparseReward, IsZeroWhenDisabled) {
+  RewardTracker tracker(kStart, still(4), config(false, false));
+  EXPECT_EQ(tracker.step(kStart, kStart, still(4)).total, 0.0);
+}
+
+TEST(ExtraReward, CountsTheOtherTargetsThatMovedCloser) {
+  RewardTracker tracker(kStart, still(4), config(true, true));
+  const StepReward r = tracker.step(kStart, kOneGraspable, still(4));
+  EXPECT_EQ(r.newly_graspable, 1);
+  EXPECT_DOUBLE_EQ(r.extra, 0.5);  // n_t = 1 of n_0 = 2
+  EXPECT_EQ(r.sparse, -1.0);       // two targets are still not graspable
+  EXPECT_DOUBLE_EQ(r.total, -0.5);
+}
+
+TEST(ExtraReward, IsScaledByItsWeight) {
+  RewardTracker tracker(kStart, still(4), config(true, true, /*weight=*/2.0));
+  EXPECT_DOUBLE_EQ(tracker.step(kStart, kOneGraspable, still(4)).total, 0.0);
+}
+
+TEST(ExtraReward, IsPaidOnlyTheFirstTimeATargetBecomesGraspable) {
+  RewardTracker tracker(kStart, still(4), config(true, true));
+  EXPECT_DOUBLE_EQ(tracker.step(kStart, kOneGraspable, still(4)).extra, 0.5);
+  const StepReward stays = tracker.step(kOneGraspable, kOneGraspable, still(4));
+  EXPECT_EQ(stays.newly_graspable, 0);
+  EXPECT_EQ(stays.extra, 0.0);
+  // Target 0 drops out, then comes back: graspable anew, but not paid.
+  const StepReward out = tracker.step(kOneGraspable, kStart, still(4));
+  EXPECT_EQ(out.extra, 0.0);
+  const StepReward back = tracker.step(kStart, kOneGraspable, still(4));
+  EXPECT_EQ(back.newly_graspable, 1);
+  EXPECT_EQ(back.extra, 0.0);
+  EXPECT_EQ(back.total, -1.0);
+}
+
+TEST(ExtraReward, IsZeroWhenDisabled) {
+  RewardTracker tracker(kStart, still(4), config(true, false));
+  const StepReward r = tracker.step(kStart, kOneGraspable, still(4));
+  EXPECT_EQ(r.newly_graspable, 1);
+  EXPECT_EQ(r.extra, 0.0);
+  EXPECT_EQ(r.total, -1.0);
+}
+
+TEST(ExtraReward, IsZeroWithoutOtherTargets) {
+  const TaskStatus start = status_of({{true, false, 0.1}, {false, false, 0.1}});
+  const TaskStatus done = status_of({{true, true, 0.0}, {false, false, 0.0}});
+  RewardTracker tracker(start, still(2), config(true, true));
+  const StepReward r = tracker.step(start, done, still(2));
+  EXPECT_EQ(r.newly_graspable, 1);
+  EXPECT_EQ(r.extra, 0.0);  // n_0 = 0
+  EXPECT_EQ(r.total, 0.0);  // success
+}
+
+TEST(ExtraReward, SumsOverTargetsThatBecomeGraspableTogether) {
+  // Targets 0 and 1 become graspable; for each, the other two include the
+  // one that moved closer (the other new one, 0.10 -> 0.0) and target 2.
+  const TaskStatus after =
+      status_of({{true, true, 0.0}, {true, true, 0.0}, {true, false, 0.12}, {false, false, 0.0}});
+  RewardTracker tracker(kStart, still(4), config(true, true));
+  const StepReward r = tracker.step(kStart, after, still(4));
+  EXPECT_EQ(r.newly_graspable, 2);
+  EXPECT_DOUBLE_EQ(r.extra, 1.0);  // 1/2 + 1/2
+}
+
+TEST(ExtraReward, TargetGraspableAtEpisodeStartNeverPays) {
+  TaskStatus start = kOneGraspable;
+  RewardTracker tracker(start, still(4), config(true, true));
+  EXPECT_TRUE(tracker.has_paid(0));
+  tracker.step(kOneGraspable, kStart, still(4));
+  EXPECT_EQ(tracker.step(kStart, kOneGraspable, still(4)).extra, 0.0);
+}
+
+TEST(ExtraReward, FallenTargetDoesNotCountAsCloser) {
+  std::vector<ObjectState> after = still(4);
+  after[1].fell = true;  // target 1 "moved closer" by falling off
+  RewardTracker tracker(kStart, still(4), config(true, true));
+  EXPECT_EQ(tracker.step(kStart, kOneGraspable, after).extra, 0.0);
+}
+
+TEST(RewardTracker, RecordsStartPositions) {
+  std::vector<ObjectState> states = still(4);
+  states[2].pose = {0.05, -0.02, 0.3};
+  RewardTracker tracker(kStart, states, config(true, true));
+  EXPECT_EQ(tracker.start_positions()[2].x, 0.05);
+  EXPECT_EQ(tracker.start_positions()[2].y, -0.02);
+}
+
+TEST(RewardTracker, MismatchedSizesThrow) {
+  EXPECT_THROW(RewardTracker(kStart, still(3), config(true, true)), std::invalid_argument);
+  RewardTracker tracker(kStart, still(4), config(true, true));
+  EXPECT_THROW(tracker.step(kStart, kOneGraspable, still(2)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flatslide
