@@ -33,10 +33,18 @@ function(flatslide_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main flatslide_warnings)
   target_compile_definitions(${name} PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(T_LABELS)
-    gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS "${T_LABELS}"
+                         DISCOVERY_TIMEOUT 60)
   else()
-    gtest_discover_tests(${name} PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS "unit"
+                         DISCOVERY_TIMEOUT 60)
   endif()
+endfunction()
+
+# flatslide_help_test(TARGET): the program answers --help with status 0.
+function(flatslide_help_test target)
+  add_test(NAME ${target}.help COMMAND ${target} --help)
+  set_tests_properties(${target}.help PROPERTIES LABELS "unit")
 endfunction()
 
 # Components, in dependency order. A folder is added once it exists.

@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "flatslide/app_config.h"
 #include "flatslide/scenegen.h"
 #include "flatslide/simulator.h"
 
@@ -33,7 +34,7 @@ struct Options {
   int scenes = 6;
   int primitives = 5;
   uint64_t seed = 7;
-  SimConfig config;  // the settings under test; defaults unless overridden
+  AppConfig app;  // the settings under test: --config file, then overrides
 };
 
 struct Figures {
@@ -79,9 +80,9 @@ Figures run(int n_objects, const Options& o) {
   Figures f;
   std::mt19937_64 rng(o.seed + n_objects);
   std::uniform_real_distribution<double> dist(0.02, 0.15), angle(-M_PI, M_PI);
-  const SimConfig& config = o.config;
+  const SimConfig& config = o.app.sim;
   for (int s = 0; s < o.scenes; ++s) {
-    const Scene scene = random_scene(TableSpec{}, config.workspace, SceneGenConfig{},
+    const Scene scene = random_scene(o.app.table, config.workspace, o.app.scenes,
                                      n_objects, std::max(1, n_objects / 3),
                                      o.seed * 1000 + n_objects * 100 + s);
     Simulator sim(config, scene);
@@ -118,7 +119,7 @@ int parse(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: sim_bench [--scenes N] [--primitives M] [--seed S]\n"
+      std::printf("usage: sim_bench [--config FILE] [--scenes N] [--primitives M] [--seed S]\n"
                   "                 [--timestep S] [--sleep 0|1] [--drag-speed M_S] [--drag-accel M_S2]\n"
                   "Primitives per CPU second at 3/6/9 objects and the deviation of the\n"
                   "default physics from a 1 ms reference; last line is JSON.\n");
@@ -132,10 +133,11 @@ int parse(int argc, char** argv, Options& o) {
     if (a == "--scenes") o.scenes = std::atoi(v);
     else if (a == "--primitives") o.primitives = std::atoi(v);
     else if (a == "--seed") o.seed = std::strtoull(v, nullptr, 10);
-    else if (a == "--timestep") o.config.physics.timestep = std::atof(v);
-    else if (a == "--sleep") o.config.physics.sleep_far_objects = std::atoi(v) != 0;
-    else if (a == "--drag-speed") o.config.pusher.drag_speed = std::atof(v);
-    else if (a == "--drag-accel") o.config.pusher.drag_accel = std::atof(v);
+    else if (a == "--config") o.app = load_app_config(v);
+    else if (a == "--timestep") o.app.sim.physics.timestep = std::atof(v);
+    else if (a == "--sleep") o.app.sim.physics.sleep_far_objects = std::atoi(v) != 0;
+    else if (a == "--drag-speed") o.app.sim.pusher.drag_speed = std::atof(v);
+    else if (a == "--drag-accel") o.app.sim.pusher.drag_accel = std::atof(v);
     else {
       std::fprintf(stderr, "sim_bench: unknown option %s (see --help)\n", a.c_str());
       return 2;
@@ -147,9 +149,11 @@ int parse(int argc, char** argv, Options& o) {
 }  // namespace
 }  // namespace flatslide
 
-int main(int argc, char** argv) {
-  using namespace flatslide;
+namespace flatslide {
+namespace {
+int run_bench(int argc, char** argv) {
   Options o;
+  o.app = load_app_config(default_app_config_path());
   if (const int rc = parse(argc, argv, o); rc >= 0) return rc;
   double rate[3] = {};
   Figures total;
@@ -175,4 +179,15 @@ int main(int argc, char** argv) {
               rate[0], rate[1], rate[2], total.max_dev_mm,
               total.sum_dev_mm / std::max(1, total.dev_count), total.fall_mismatches);
   return 0;
+}
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  try {
+    return flatslide::run_bench(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_bench: %s\n", e.what());
+    return 1;
+  }
 }

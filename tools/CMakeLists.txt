@@ -8,3 +8,6 @@ target_link_libraries(make_suites PRIVATE flatslide_scenegen flatslide_config fl
 add_executable(render_scene render_scene.cc)
 target_link_libraries(render_scene
   PRIVATE flatslide_render flatslide_scenegen flatslide_config opencv_imgcodecs flatslide_warnings)
+
+flatslide_help_test(make_suites)
+flatslide_help_test(render_scene)

@@ -17,3 +17,4 @@ target_include_directories(flatslide_config
 target_link_libraries(flatslide_config
   PUBLIC flatslide_scene yaml-cpp
   PRIVATE flatslide_warnings)
+target_compile_definitions(flatslide_config PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,3 +8,5 @@ target_link_libraries(flatslide_masks
 
 add_executable(masks_bench bench/masks_bench.cc)
 target_link_libraries(masks_bench PRIVATE flatslide_masks opencv_imgproc flatslide_warnings)
+
+flatslide_help_test(masks_bench)

@@ -89,10 +89,15 @@ TEST(AppConfigErrors, SizeMinAboveSizeMaxIsNamedAtSizeMin) {
                   {":2: scenes.size_min: 0.11 exceeds scenes.size_max 0.1"});
 }
 
-TEST(AppConfigErrors, TableOutsideTheCameraRegionIsRejected) {
-  expect_contains(error_for("seed: 1\ntable:\n  size_x: 0.6\n"),
-                  {":2: table: the table [-0.3, 0.3] x [-0.16, 0.16] m must lie inside "
-                   "workspace.camera_region [-0.25, 0.25] x [-0.21, 0.21] m"});
+TEST(AppConfigErrors, CameraRegionMissingTheTableIsRejected) {
+  expect_contains(error_for("seed: 1\ntable:\n  size_x: 0.4\nworkspace:\n"
+                            "  camera_region: {x_min: 0.3, x_max: 0.5}\n"),
+                  {":2: table: the table [-0.2, 0.2] x [-0.16, 0.16] m must overlap "
+                   "workspace.camera_region [0.3, 0.5] x [-0.21, 0.21] m"});
+}
+
+TEST(AppConfigErrors, CameraRegionMayCoverPartOfTheTable) {
+  EXPECT_NO_THROW(parse_app_config("table:\n  size_x: 0.6\n", "c.yaml"));
 }
 
 TEST(AppConfigErrors, EmptyCameraRegionIsRejected) {

@@ -41,10 +41,12 @@ void check_sim(const SimConfig& sim, const YamlNode& root) {
 void check_table(const AppConfig& c, const YamlNode& root) {
   const Rect table = c.table.rect();
   const Rect& cam = c.sim.workspace.camera_region;
-  const bool inside = cam.contains({table.x_min, table.y_min}) &&
-                      cam.contains({table.x_max, table.y_max});
-  expect(inside, root, "table",
-         "the table " + rect_text(table) + " must lie inside workspace.camera_region " +
+  // The camera may see only part of the table (the paper's Figure 1), but
+  // must see some of it, or the table mask I_t is empty.
+  const bool overlap = cam.x_min < table.x_max && table.x_min < cam.x_max &&
+                       cam.y_min < table.y_max && table.y_min < cam.y_max;
+  expect(overlap, root, "table",
+         "the table " + rect_text(table) + " must overlap workspace.camera_region " +
              rect_text(cam));
   const bool any_edge = std::any_of(c.table.graspable.begin(), c.table.graspable.end(),
                                     [](bool g) { return g; });

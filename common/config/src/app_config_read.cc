@@ -1,6 +1,7 @@
 // Reading the app config: one function per YAML section, each key with its
 // allowed range (docs/config.md lists the same ranges).
 
+#include <cstdlib>
 #include "app_config_internal.h"
 #include "flatslide/app_config.h"
 
@@ -167,6 +168,15 @@ AppConfig parse_app_config(const std::string& yaml_text, const std::string& name
 
 AppConfig load_app_config(const std::string& path) {
   return parse_app_config(read_text_file(path), path);
+}
+
+std::string repository_root() {
+  const char* env = std::getenv("FLATSLIDE_ROOT");
+  return env != nullptr && *env != '\0' ? std::string(env) : std::string(FLATSLIDE_SOURCE_DIR);
+}
+
+std::string default_app_config_path() {
+  return repository_root() + "/" + kDefaultAppConfigPath;
 }
 
 }  // namespace flatslide

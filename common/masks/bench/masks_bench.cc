@@ -84,6 +84,17 @@ void opencv_global(const Scene& scene, const std::vector<ObjectState>& states,
 }
 
 int run(int argc, char** argv) {
+  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+    std::printf("usage: masks_bench [--png DIR]\n"
+                "Times global masks (64x64), egocentric masks of 9 objects (16/24/32 px),\n"
+                "feature vectors and the task judgement; last line is JSON (microseconds).\n"
+                "--png DIR also writes the bench scene's masks as PNG images.\n");
+    return 0;
+  }
+  if (argc != 1 && !(argc == 3 && std::strcmp(argv[1], "--png") == 0)) {
+    std::fprintf(stderr, "masks_bench: unknown arguments (see --help)\n");
+    return 2;
+  }
   Scene scene;
   std::vector<ObjectState> states;
   bench_scene(scene, states);

@@ -32,6 +32,13 @@ struct AppConfig {
 // The default config file, relative to the repository root.
 inline constexpr const char* kDefaultAppConfigPath = "deploy/config/default.yaml";
 
+// Where binaries find the repository: $FLATSLIDE_ROOT when set, otherwise
+// the source tree they were built from.
+std::string repository_root();
+// The default config file as an absolute path (repository_root() + the path
+// above): what every binary uses when given no --config.
+std::string default_app_config_path();
+
 // Reads and validates the file at `path`. Throws ConfigError.
 AppConfig load_app_config(const std::string& path);
 // Cross-field checks (after the per-key ranges): primitive.d_min <= d_max,
