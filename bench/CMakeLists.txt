@@ -4,3 +4,11 @@ add_executable(sim_bench sim_bench.cc)
 target_link_libraries(sim_bench PRIVATE flatslide_sim flatslide_scenegen flatslide_config flatslide_warnings)
 
 flatslide_help_test(sim_bench)
+
+add_executable(expert_bench expert_bench.cc)
+target_link_libraries(expert_bench PRIVATE flatslide_expert flatslide_config flatslide_warnings)
+target_compile_definitions(expert_bench PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET flatslide_nn)
+  add_executable(nn_bench nn_bench.cc)
+  target_link_libraries(nn_bench PRIVATE flatslide_nn flatslide_warnings)
+endif()

@@ -47,6 +47,7 @@ struct Figures {
   int fall_mismatches = 0;
   double solver_iterations = 0;
   int max_contacts = 0;
+  double contacts = 0;
 };
 
 // The same primitive settings, integrated accurately.
@@ -103,6 +104,7 @@ Figures run(int n_objects, const Options& o) {
       f.steps += r.mj_steps;
       f.solver_iterations += r.mean_solver_iterations * r.mj_steps;
       f.max_contacts = std::max(f.max_contacts, r.max_contacts);
+      f.contacts += r.mean_contacts * r.mj_steps;
       if (std::getenv("SIM_BENCH_VERBOSE")) {
         std::fprintf(stderr, "n=%d scene %d primitive %d: object %d d %.3f theta %.2f\n", n_objects, s,
                      p, a.object, a.distance, a.angle);
@@ -162,10 +164,10 @@ int run_bench(int argc, char** argv) {
     const Figures f = run(counts[c], o);
     rate[c] = f.primitives / f.cpu_s;
     std::printf("n=%d: %d primitives, %.1f ms CPU each, %.0f steps each (%.1f solver "
-                "iterations, at most %d contacts), %.1f/s; max dev %.2f mm, mean %.3f mm, "
+                "iterations, %.1f contacts, at most %d), %.1f/s; max dev %.2f mm, mean %.3f mm, "
                 "fall mismatches %d\n",
                 counts[c], f.primitives, 1000 * f.cpu_s / f.primitives,
-                double(f.steps) / f.primitives, f.solver_iterations / f.steps, f.max_contacts,
+                double(f.steps) / f.primitives, f.solver_iterations / f.steps, f.contacts / f.steps, f.max_contacts,
                 rate[c], f.max_dev_mm,
                 f.sum_dev_mm / std::max(1, f.dev_count), f.fall_mismatches);
     total.max_dev_mm = std::max(total.max_dev_mm, f.max_dev_mm);

@@ -83,6 +83,7 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
   int steps = 0;
   s.solver_iterations = 0;
   s.max_contacts = 0;
+  s.contact_sum = 0;
 
   // Approach: the arm moves in free space above the clutter; kinematic.
   s.data->qpos[s.pusher_qpos[0]] = start.x;
@@ -90,6 +91,7 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
   s.data->qpos[s.pusher_qpos[2]] = top + pad_half + kApproachGap;
   for (int a = 0; a < 3; ++a) s.data->qvel[s.pusher_dof[a]] = 0;
   s.pad = {start, {}, top + pad_half - kPressSink};
+  s.pressed = report.pressed_object;
   s.sleep_all_but(report.pressed_object);
 
   // Press: descend until the force saturates, then hold.
@@ -118,6 +120,7 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
     s.step();
   }
   s.park_pad();
+  s.pressed = -1;
   steps += s.settle();
   s.wake_all();
   s.freeze_fallen();
@@ -125,6 +128,7 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
   report.mj_steps = steps;
   report.mean_solver_iterations = steps > 0 ? double(s.solver_iterations) / steps : 0;
   report.max_contacts = s.max_contacts;
+  report.mean_contacts = steps > 0 ? double(s.contact_sum) / steps : 0;
   for (int k = 0; k < mjNWARNING; ++k) {
     const int raised = s.warning_count(k) - before[k];
     if (raised > 0) report.warnings.push_back(std::string(warning_text(k)) + " x" +

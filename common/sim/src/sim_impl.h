@@ -46,9 +46,12 @@ struct Simulator::Impl {
   std::vector<bool> frozen;   // fell far below the table: out of the simulation
   std::vector<Rect> sleeper_bounds;  // table frame, footprint box when put to sleep
   std::vector<Rect> awake_bounds;    // scratch for wake_touched
+  std::vector<int> still_steps;      // consecutive still steps of each object
+  int pressed = -1;                  // object under the pad in this primitive
   sim_internal::PadTarget pad;
   long solver_iterations = 0;  // summed over steps, for PrimitiveReport
   int max_contacts = 0;
+  long contact_sum = 0;
 
   Impl(const SimConfig& c, const Scene& s);
   void index_model();
@@ -70,6 +73,7 @@ struct Simulator::Impl {
   void set_asleep(int i, bool sleep);
   void sleep_all_but(int pressed);
   void wake_touched();
+  void sleep_resting();
   void wake_all();
   void freeze_fallen();
 

@@ -4,6 +4,7 @@
 // PhysicsConfig::wake_distance of its bounding box; checked every step. MuJoCo 2.2 has no sleeping of its own.
 // A sleeping object has zero velocity, no contacts and no net force, so it
 // stays exactly where it was.
+#include <algorithm>
 #include <cmath>
 
 #include "sim_impl.h"
@@ -28,6 +29,7 @@ void Simulator::Impl::set_asleep(int i, bool sleep) {
     for (int a = 0; a < 6; ++a) data->qvel[s.dof + a] = 0;
   }
   asleep[i] = sleep;
+  still_steps[i] = 0;
 }
 
 Polygon Simulator::Impl::current_footprint(int i) const {
@@ -65,6 +67,42 @@ void Simulator::Impl::wake_touched() {
       if (!asleep[j] || frozen[j] || !rects_overlap(awake, sleeper_bounds[j], wake)) continue;
       set_asleep(static_cast<int>(j), false);
       awake_bounds.push_back(sleeper_bounds[j]);
+    }
+  }
+}
+
+void Simulator::Impl::sleep_resting() {
+  if (!config.physics.sleep_far_objects) return;
+  const PusherConfig& p = config.pusher;
+  const int needed =
+      std::max(1, static_cast<int>(std::ceil(p.settle_hold / model->opt.timestep)));
+  // Bounding boxes of what moves: the pad and awake objects not yet still.
+  awake_bounds.clear();
+  const Vec2 pad_xy{data->qpos[pusher_qpos[0]], data->qpos[pusher_qpos[1]]};
+  const double h = config.pusher.pad_size / 2;
+  awake_bounds.push_back({pad_xy.x - h, pad_xy.x + h, pad_xy.y - h, pad_xy.y + h});
+  for (size_t i = 0; i < slots.size(); ++i) {
+    if (asleep[i] || frozen[i]) continue;
+    const int k = static_cast<int>(i);
+    const bool still = object_speed(k) < p.settle_speed && object_spin(k) < p.settle_spin;
+    still_steps[i] = still ? still_steps[i] + 1 : 0;
+    if (still_steps[i] < needed || k == pressed) {
+      awake_bounds.push_back(bounding_rect(current_footprint(k)));
+    }
+  }
+  // An awake object that has been still long enough, away from anything that
+  // moves, goes back to sleep.
+  for (size_t i = 0; i < slots.size(); ++i) {
+    const int k = static_cast<int>(i);
+    if (asleep[i] || frozen[i] || k == pressed || still_steps[i] < needed) continue;
+    const Rect mine = bounding_rect(current_footprint(k));
+    const bool near_motion =
+        std::any_of(awake_bounds.begin(), awake_bounds.end(), [&](const Rect& r) {
+          return rects_overlap(mine, r, config.physics.wake_distance);
+        });
+    if (!near_motion) {
+      set_asleep(k, true);
+      sleeper_bounds[i] = mine;
     }
   }
 }

@@ -47,6 +47,7 @@ struct PrimitiveReport {
   int mj_steps = 0;              // physics steps taken
   double mean_solver_iterations = 0;  // constraint solver iterations per step
   int max_contacts = 0;          // most contacts in one step
+  double mean_contacts = 0;      // contacts per step (the main cost driver)
   std::vector<std::string> warnings;  // MuJoCo warnings raised (text)
   bool unstable = false;         // bad numbers: the physics state is void
 };
