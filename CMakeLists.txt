@@ -51,8 +51,9 @@ endfunction()
 # FLATSLIDE_ONLY (a list of folders) builds a subset, for work in progress.
 set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")
 set(components
-    common/geometry common/scene common/config common/task common/sim
-    common/masks common/env common/scenegen common/render common/expert tools bench)
+    idl common/geometry common/scene common/config common/task common/sim
+    common/masks common/nn common/env common/scenegen common/render common/expert
+    common/replay common/algo common/trainer tools bench)
 if(FLATSLIDE_ONLY)
   set(components ${FLATSLIDE_ONLY})
 endif()

@@ -32,6 +32,7 @@ struct Options {
   std::string config = FLATSLIDE_SOURCE_DIR "/deploy/config/default.yaml";
   std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};
   int episodes = 100;  // per suite, at most the suite's size
+  int first = 0;       // index of the first scene run
   std::string policy = "expert";
   uint64_t seed = 1;
   int max_candidates = ExpertConfig{}.max_candidates;
@@ -57,6 +58,7 @@ void usage() {
       "  --suites-dir DIR     suite files (default %s)\n"
       "  --suites LIST        comma-separated suite names (default r3,r6,r9,c3,c6,c9)\n"
       "  --episodes N         episodes per suite, the first N scenes (default 100)\n"
+"  --first I            start at scene I (default 0)\n"
       "  --policy NAME        expert (default) or random\n"
       "  --config FILE        app config for sim/task/reward (default %s)\n"
       "  --seed S             base episode seed (default 1)\n"
@@ -94,6 +96,7 @@ bool parse(int argc, char** argv, Options& o, bool& help) {
     if (flag == "--suites-dir") o.suites_dir = v;
     else if (flag == "--suites") o.suites = split(v);
     else if (flag == "--episodes") o.episodes = std::atoi(v.c_str());
+    else if (flag == "--first") o.first = std::atoi(v.c_str());
     else if (flag == "--policy") o.policy = v;
     else if (flag == "--config") o.config = v;
     else if (flag == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
@@ -108,7 +111,7 @@ bool parse(int argc, char** argv, Options& o, bool& help) {
                  o.policy.c_str());
     return false;
   }
-  if (o.episodes < 1 || o.max_candidates < 1 || o.suites.empty()) {
+  if (o.episodes < 1 || o.first < 0 || o.max_candidates < 1 || o.suites.empty()) {
     std::fprintf(stderr, "expert_bench: --episodes, --max-candidates >= 1, --suites non-empty\n");
     return false;
   }
@@ -139,8 +142,8 @@ Figures run_suite(const std::string& name, const Options& o, const EnvConfig& en
   Figures f;
   f.suite = name;
   const auto t0 = std::chrono::steady_clock::now();
-  const int n = std::min<int>(o.episodes, static_cast<int>(suite.scenes.size()));
-  for (int i = 0; i < n; ++i) {
+  const int end = std::min<int>(o.first + o.episodes, static_cast<int>(suite.scenes.size()));
+  for (int i = o.first; i < end; ++i) {
     StepObserver trace;
     if (o.trace && o.policy == "expert") {
       trace = [&](const SlideAction& a, const StepResult& r) {
@@ -150,7 +153,7 @@ Figures run_suite(const std::string& name, const Options& o, const EnvConfig& en
         for (size_t k = 0; k < r.status.objects.size(); ++k) {
           const ObjectStatus& s = r.status.objects[k];
           if (!s.target) continue;
-          std::fprintf(stderr, "   target %zu at (%.3f, %.3f) over x_max %.2f y_max %.2f com_inside %d "
+          std::fprintf(stderr, "   target %zu at (%.4f, %.4f) over x_max %.2f y_max %.2f com_inside %d "
                        "reachable %d\n", k, r.states[k].pose.x, r.states[k].pose.y,
                        s.overhang_past[1], s.overhang_past[3], s.com_inside, s.reachable);
         }

@@ -8,7 +8,9 @@
 //   actor:   -mean Q1(s, actor(s)) backward through Q1 into the actor, Adam
 //   polyak:  soft update of the three target networks
 // Also: actor inference on 9 objects (one decision), and minor page faults
-// per update (should be ~0 after warm-up: buffers are reused).
+// per update (should be ~0 after warm-up: buffers are reused). Phase times
+// are wall clock; the update is given as wall and process CPU time (the
+// latter is less disturbed by other processes on a shared machine).
 //
 // Usage: nn_bench [--updates N] [--batch B]     (last line: one JSON object)
 #include <sys/resource.h>
@@ -31,6 +33,12 @@ using M = Mat<float>;
 double now_s() {
   timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+double cpu_s() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
@@ -84,7 +92,8 @@ struct Learner {
   void update(Phases& ph) {
     double t0 = now_s();
     sa2.bottomRows(2) = actor_t.forward(sa2.topRows(64));
-    y = r + 0.99f * q1_t.forward(sa2).cwiseMin(q2_t.forward(sa2));  // q2_t overwrites nothing of q1_t
+    y = r +
+        0.99f * q1_t.forward(sa2).cwiseMin(q2_t.forward(sa2));  // q2_t overwrites nothing of q1_t
     double t1 = now_s();
     critic_step(q1, q_opt1);
     critic_step(q2, q_opt2);
@@ -130,25 +139,29 @@ int run(const Options& o) {
   for (int i = 0; i < 3; ++i) l.update(warm);
   Phases ph;
   const long f0 = minor_faults();
-  const double t0 = now_s();
+  const double t0 = now_s(), c0 = cpu_s();
   for (int i = 0; i < o.updates; ++i) l.update(ph);
   const double ms = 1e3 * (now_s() - t0) / o.updates;
+  const double cpu_ms = 1e3 * (cpu_s() - c0) / o.updates;
   const double faults = double(minor_faults() - f0) / o.updates;
   const double inf_us = inference_us(l.actor, 2000);
   auto per = [&](double s) { return 1e3 * s / o.updates; };
   std::printf("batch %d columns, %d timed updates, 1 thread\n", o.batch, o.updates);
-  std::printf("learner update      %8.2f ms  (%.1f updates/s)\n", ms, 1e3 / ms);
+  std::printf("learner update      %8.2f ms wall, %.2f ms CPU  (%.1f updates/s)\n", ms, cpu_ms,
+              1e3 / ms);
   std::printf("  target Q          %8.2f ms\n", per(ph.target));
   std::printf("  critic fwd+bwd+Adam x2 %5.2f ms\n", per(ph.critic));
   std::printf("  actor fwd+bwd+Adam %7.2f ms\n", per(ph.actor));
   std::printf("  polyak x3         %8.2f ms\n", per(ph.polyak));
   std::printf("actor inference, 9 objects: %.1f us\n", inf_us);
   std::printf("minor page faults per update: %.2f\n", faults);
-  std::printf("{\"bench\":\"nn\",\"batch\":%d,\"update_ms\":%.3f,\"target_ms\":%.3f,"
-              "\"critic_ms\":%.3f,\"actor_ms\":%.3f,\"polyak_ms\":%.3f,"
-              "\"inference9_us\":%.2f,\"faults_per_update\":%.2f}\n",
-              o.batch, ms, per(ph.target), per(ph.critic), per(ph.actor), per(ph.polyak),
-              inf_us, faults);
+  std::printf(
+      "{\"bench\":\"nn\",\"batch\":%d,\"update_ms\":%.3f,\"update_cpu_ms\":%.3f,"
+      "\"target_ms\":%.3f,"
+      "\"critic_ms\":%.3f,\"actor_ms\":%.3f,\"polyak_ms\":%.3f,"
+      "\"inference9_us\":%.2f,\"faults_per_update\":%.2f}\n",
+      o.batch, ms, cpu_ms, per(ph.target), per(ph.critic), per(ph.actor), per(ph.polyak), inf_us,
+      faults);
   return 0;
 }
 

@@ -11,3 +11,23 @@ target_link_libraries(render_scene
 
 flatslide_help_test(make_suites)
 flatslide_help_test(render_scene)
+
+# run_episode: one episode of a policy, drawn step by step, plus its masks.
+if(TARGET flatslide_expert)
+  add_executable(run_episode run_episode.cc)
+  target_link_libraries(run_episode PRIVATE flatslide_expert flatslide_render flatslide_masks
+    flatslide_config opencv_imgcodecs flatslide_warnings)
+  flatslide_help_test(run_episode)
+endif()
+
+# train: the in-process trainer.
+if(TARGET flatslide_trainer)
+  add_executable(train train.cc)
+  target_link_libraries(train PRIVATE flatslide_trainer flatslide_warnings)
+  flatslide_help_test(train)
+endif()
+
+# plot_metrics: the learning curve of a run as a PNG.
+add_executable(plot_metrics plot_metrics.cc)
+target_link_libraries(plot_metrics PRIVATE opencv_imgproc opencv_imgcodecs flatslide_warnings)
+flatslide_help_test(plot_metrics)

@@ -42,13 +42,16 @@ primitive:                     # bounds of the sliding primitive (k, d, theta)
 
 task:                          # success judgement
   min_overhang_fraction: 0.2   # fraction of footprint area beyond a graspable edge for a grasp
-  com_margin: 0.01             # m, centre of mass at least this far inside the table
+  com_margin: 0.005            # m, centre of mass at least this far inside the table
   max_steps: 15                # count, actions per episode before failure
 
-reward:                        # r = r_sparse + extra_weight * r_e
+reward:                        # r = r_sparse + extra_weight * r_e + r_fall + r_shape
   sparse: true                 # bool, -1 per step unless the step succeeds
   extra: true                  # bool, add the extra reward r_e = n_t / n_0
   extra_weight: 1.0            # unitless, weight of the extra reward
+  fall_penalty: 15.0           # reward units, -fall_penalty on the step an object falls (0 = off)
+  shaping_weight: 5.0          # reward per m, potential-based shaping on target goal distances (0 = off)
+  shaping_cap: 0.5             # m, goal distance counted at most (and for a fallen target)
 
 table:                         # the table top, centred on the table frame
   size_x: 0.4                  # m, length along x

@@ -25,7 +25,9 @@ TEST(ObjectFeatures, GraspableSquareHasHandComputedFeatures) {
   states[0].pose = {0.185, 0.0, 0.0};
   states[1].pose = {-0.05, 0.02, std::numbers::pi / 6};
   const WorkspaceConfig ws;
-  const TaskStatus status = evaluate_task(scene, states, ws, TaskConfig{});
+  TaskConfig task;
+  task.com_margin = 0.01;  // the hand-computed goal distance assumes 1 cm
+  const TaskStatus status = evaluate_task(scene, states, ws, task);
   MaskRenderer renderer(MaskConfig{}, ws);
   std::vector<float> f(2 * kObjectFeatureSize, -7.0f);
   renderer.write_features(scene, states, status, f.data());

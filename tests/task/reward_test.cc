@@ -41,6 +41,7 @@ RewardConfig config(bool sparse, bool extra, double weight = 1.0) {
   c.sparse = sparse;
   c.extra = extra;
   c.extra_weight = weight;
+  c.shaping_weight = 0;  // these tests look at the paper's terms alone
   return c;
 }
 
@@ -158,6 +159,59 @@ TEST(RewardTracker, MismatchedSizesThrow) {
   EXPECT_THROW(RewardTracker(kStart, still(3), config(true, true)), std::invalid_argument);
   RewardTracker tracker(kStart, still(4), config(true, true));
   EXPECT_THROW(tracker.step(kStart, kOneGraspable, still(2)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flatslide
+
+namespace flatslide {
+namespace {
+
+TEST(FallPenalty, IsPaidOnceOnTheStepSomethingFalls) {
+  const TaskStatus before = status_of({{true, false, 0.1}, {false, false, 0.1}});
+  TaskStatus fell = before;
+  fell.any_fell = true;
+  RewardConfig c;
+  c.extra = false;
+  c.shaping_weight = 0;
+  RewardTracker tracker(before, still(2), c);
+  const StepReward r = tracker.step(before, fell, still(2));
+  EXPECT_EQ(r.fall, -c.fall_penalty);
+  EXPECT_EQ(r.total, -1.0 - c.fall_penalty);
+  EXPECT_EQ(tracker.step(fell, fell, still(2)).fall, 0.0);  // already fallen before
+}
+
+TEST(Shaping, PaysTheDecreaseOfTargetGoalDistances) {
+  const TaskStatus before = status_of({{true, false, 0.10}, {false, false, 0.30}});
+  const TaskStatus after = status_of({{true, false, 0.04}, {false, false, 0.01}});
+  RewardConfig c;
+  c.extra = false;
+  RewardTracker tracker(before, still(2), c);
+  const StepReward r = tracker.step(before, after, still(2));
+  EXPECT_NEAR(r.shaping, c.shaping_weight * 0.06, 1e-12);  // the non-target does not count
+  EXPECT_NEAR(r.total, -1.0 + c.shaping_weight * 0.06, 1e-12);
+}
+
+TEST(Shaping, AFallenTargetCountsAsFarAway) {
+  const TaskStatus before = status_of({{true, false, 0.02}});
+  TaskStatus after = status_of({{true, false, 0.0}});
+  after.objects[0].fell = true;
+  after.any_fell = true;
+  RewardConfig c;
+  RewardTracker tracker(before, still(1), c);
+  EXPECT_NEAR(tracker.step(before, after, still(1)).shaping,
+              -c.shaping_weight * (c.shaping_cap - 0.02), 1e-12);
+}
+
+TEST(FallPenalty, IsOffAtZero) {
+  const TaskStatus before = status_of({{true, false, 0.1}});
+  TaskStatus fell = before;
+  fell.any_fell = true;
+  RewardConfig c;
+  c.fall_penalty = 0;
+  c.shaping_weight = 0;
+  RewardTracker tracker(before, still(1), c);
+  EXPECT_EQ(tracker.step(before, fell, still(1)).total, -1.0);
 }
 
 }  // namespace

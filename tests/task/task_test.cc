@@ -95,7 +95,9 @@ TEST(EvaluateTask, TooLittleOverhangIsNotGraspable) {
 
 TEST(EvaluateTask, CentroidInsideTheMarginOfTheEdgeIsNotGraspable) {
   // Centroid 0.5 cm from the edge, closer than com_margin = 1 cm.
-  const ObjectStatus s = judge_one(square(0.06, true), at(0.195, 0.0));
+  TaskConfig task;
+  task.com_margin = 0.01;
+  const ObjectStatus s = judge_one(square(0.06, true), at(0.195, 0.0), {}, task);
   EXPECT_NEAR(s.overhang_past[kXMax], 0.025 / 0.06, 1e-9);
   EXPECT_FALSE(s.com_inside);
   EXPECT_FALSE(s.graspable);

@@ -87,6 +87,9 @@ void read_reward(const YamlNode& node, RewardConfig& c) {
   r.read("sparse", c.sparse);
   r.read("extra", c.extra);
   r.read("extra_weight", c.extra_weight, closed(0, 100));
+  r.read("fall_penalty", c.fall_penalty, closed(0, 1000));
+  r.read("shaping_weight", c.shaping_weight, closed(0, 1000));
+  r.read("shaping_cap", c.shaping_cap, open_closed(0, 10));
   r.finish();
 }
 

@@ -94,6 +94,9 @@ void write_task(YAML::Emitter& out, const TaskConfig& task, const RewardConfig& 
   put(out, "sparse", reward.sparse);
   put(out, "extra", reward.extra);
   put(out, "extra_weight", reward.extra_weight);
+  put(out, "fall_penalty", reward.fall_penalty);
+  put(out, "shaping_weight", reward.shaping_weight);
+  put(out, "shaping_cap", reward.shaping_cap);
   out << YAML::EndMap;
 }
 

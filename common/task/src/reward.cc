@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "flatslide/reward.h"
 
 #include <stdexcept>
@@ -43,6 +44,16 @@ double RewardTracker::extra_for(int t1, const TaskStatus& after,
   return n0 == 0 ? 0.0 : static_cast<double>(nt) / n0;
 }
 
+double RewardTracker::potential(const TaskStatus& s) const {
+  if (config_.shaping_weight == 0) return 0;
+  double sum = 0;
+  for (const ObjectStatus& o : s.objects) {
+    if (!o.target) continue;
+    sum += o.fell ? config_.shaping_cap : std::min(o.goal_distance, config_.shaping_cap);
+  }
+  return -config_.shaping_weight * sum;
+}
+
 StepReward RewardTracker::step(const TaskStatus& before, const TaskStatus& after,
                                const std::vector<ObjectState>& after_states) {
   const size_t n = target_.size();
@@ -60,7 +71,9 @@ StepReward RewardTracker::step(const TaskStatus& before, const TaskStatus& after
     extra += extra_for(static_cast<int>(i), after, after_states);
   }
   if (config_.extra) r.extra = extra;
-  r.total = r.sparse + config_.extra_weight * r.extra;
+  if (after.any_fell && !before.any_fell) r.fall = -config_.fall_penalty;
+  r.shaping = potential(after) - potential(before);
+  r.total = r.sparse + config_.extra_weight * r.extra + r.fall + r.shaping;
   return r;
 }
 

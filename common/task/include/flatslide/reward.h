@@ -9,8 +9,10 @@
 namespace flatslide {
 
 struct StepReward {
-  double total = 0;         // sparse + extra_weight * extra
+  double total = 0;         // sparse + extra_weight * extra + fall + shaping
   double sparse = 0;        // 0 or -1 (0 when RewardConfig::sparse is off)
+  double fall = 0;          // -fall_penalty on the step something fell, else 0
+  double shaping = 0;       // Phi(after) - Phi(before), RewardConfig::shaping_weight
   double extra = 0;         // sum of r_e this step (0 when RewardConfig::extra is off)
   int newly_graspable = 0;  // targets graspable after the step, not before it
 };
@@ -56,6 +58,7 @@ class RewardTracker {
   bool has_paid(int i) const { return paid_[i]; }
 
  private:
+  double potential(const TaskStatus& s) const;  // Phi of the shaping term
   double extra_for(int t1, const TaskStatus& after,
                    const std::vector<ObjectState>& after_states) const;
 

@@ -16,7 +16,7 @@ struct TaskConfig {
   // footprint area lies beyond that graspable edge.
   double min_overhang_fraction = 0.2;
   // ... and its centre of mass is at least this far inside the table (m).
-  double com_margin = 0.01;
+  double com_margin = 0.005;
   int max_steps = 15;               // actions per episode before failure
 };
 
@@ -24,6 +24,21 @@ struct RewardConfig {
   bool sparse = true;               // -1 per step unless the step succeeds
   bool extra = true;                // the extra reward r_e = n_t / n_0
   double extra_weight = 1.0;        // r = r_sparse + extra_weight * r_e
+  // Paid (as -fall_penalty) on the step an object falls, on top of the
+  // sparse -1. Ours, not the paper's: a fall ends the episode, so with the
+  // sparse reward alone dropping an object is the cheapest way out of an
+  // episode (-1 against up to -max_steps), and an agent learns exactly that.
+  // The default equals the default max_steps: a fall costs as much as
+  // running out of time. 0 switches it off.
+  double fall_penalty = 15.0;
+  // Potential-based shaping (ours, after Ng, Harada and Russell 1999):
+  // r_shape = Phi(s') - Phi(s), Phi(s) = -shaping_weight * sum over targets
+  // of min(goal distance, shaping_cap) (shaping_cap for a fallen target).
+  // A potential difference changes no optimal policy (exactly for gamma = 1)
+  // but tells the learner which way the goal is long before the first
+  // success. Units: reward per metre. 0 switches it off.
+  double shaping_weight = 5.0;
+  double shaping_cap = 0.5;          // m
 };
 
 // Where one object is after a step (table frame), as the simulator saw it.

@@ -1,0 +1,116 @@
+// The paper's method ("ours", section 4.2): a weight-sharing policy
+// pi(s, o^k) -> (d, theta) and twin Q-networks Q(s, o^k, x^k), trained with
+// TD3 on the parameterized action (k, d, theta).
+//
+// Actions. The policy emits a = (a_d, a_theta) in (-1, 1)^2 per object:
+// d = d_min + (a_d + 1) / 2 (d_max - d_min), theta = pi a_theta (table frame).
+// The critics see the action as (a_d, cos theta, sin theta), continuous
+// across theta = +-pi.
+// Choice of object: k* = argmax_k Q1(s, o^k, pi(s, o^k)) over the slidable
+//   objects (on the table, in reach).
+// Target (eq. 3, 6), TD3 details:
+//   a'_k = clip(pi'(s', o^k') + clip(N(0, target_noise), +-noise_clip), +-1)
+//   y    = r + discount * max_k' min_i Q'_i(s', o^k', a'_k')
+//   with discount = gamma^n (0 when the episode ended by success, fall or
+//   instability; a step-limit end still bootstraps), the max over s'
+//   slidable objects (none: y = r).
+// Critic loss: sum_i mean (Q_i(s, o^k, x^k) - y)^2 at the executed object k.
+// Actor loss (eq. 5): -mean Q1(s, o^k, pi(s, o^k)) over EVERY slidable object
+//   of s, not only the executed one: each object's proposed slide gets a
+//   gradient from each sampled state (our choice: more signal per sample,
+//   and every object's action matters because argmax may pick any of them).
+// Delayed actor and target updates every policy_delay critic updates;
+// targets follow by Polyak averaging (tau). Gradients clipped by global norm.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "flatslide/nn/optim.h"
+#include "flatslide/set_net.h"
+#include "flatslide/sim_config.h"
+#include "flatslide/simulator.h"
+
+namespace flatslide {
+
+// A minibatch in network form: object columns of every s and s'.
+struct AgentBatch {
+  nn::Mat<float> x;               // object_dim x (objects of all s)
+  std::vector<int> offsets;       // size B + 1, state b owns [offsets[b], offsets[b+1])
+  nn::Mat<float> x_next;          // object_dim x (objects of all s')
+  std::vector<int> offsets_next;  // size B + 1
+  std::vector<int> executed;      // B: column in x of the slid object
+  nn::Mat<float> action;          // 2 x B: executed (a_d, a_theta)
+  std::vector<float> reward;      // B
+  std::vector<float> discount;    // B: gamma^n, 0 when terminal
+  int size() const { return static_cast<int>(reward.size()); }
+};
+
+struct OursConfig {
+  SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/true};
+  SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false};
+  double actor_lr = 3e-4;
+  double critic_lr = 3e-4;
+  double tau = 0.005;            // Polyak factor of the target networks
+  int policy_delay = 2;          // critic updates per actor update
+  double target_noise = 0.2;     // std of the target policy smoothing, action units
+  double target_noise_clip = 0.5;
+  double grad_clip = 10.0;       // global gradient norm
+  uint64_t seed = 1;             // weight initialisation
+};
+
+// Exploration (Algorithm 1 line 25 decays both).
+struct Exploration {
+  double epsilon = 0.0;  // probability of a uniformly random slidable object
+  double delta = 0.0;    // std of Gaussian noise on (a_d, a_theta)
+};
+
+struct ActionChoice {
+  int object = -1;          // -1: nothing slidable
+  float a_d = 0, a_theta = 0;
+  std::vector<float> q;     // Q1 of every object's proposal (NaN if not slidable)
+};
+
+struct UpdateStats {
+  double critic_loss = 0;
+  double actor_loss = 0;    // of the last actor update
+  double q_mean = 0;        // mean Q1 at the executed actions
+  double target_mean = 0;
+  double critic_grad_norm = 0;
+  bool actor_updated = false;
+};
+
+class OursAgent {
+ public:
+  OursAgent(int object_dim, const OursConfig& config, const PrimitiveConfig& bounds);
+
+  // x: object_dim x n columns of one state (observation.h).
+  ActionChoice act(const float* x, int n, const Exploration& explore, std::mt19937_64& rng);
+  UpdateStats update(const AgentBatch& batch, std::mt19937_64& rng);
+
+  SlideAction to_slide(const ActionChoice& choice) const;
+  // The (a_d, a_theta) that produce (d, theta) (inverse of to_slide).
+  void encode(double distance, double angle, float& a_d, float& a_theta) const;
+
+  int64_t updates() const { return updates_; }
+  SetNet& actor() { return actor_; }
+  SetNet& critic(int i) { return i == 0 ? q1_ : q2_; }
+
+ private:
+  void critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const;
+  void target_values(const AgentBatch& b, std::mt19937_64& rng, std::vector<float>& y);
+  double critic_step(const AgentBatch& b, const std::vector<float>& y, UpdateStats& stats);
+  double actor_step(const AgentBatch& b);
+
+  OursConfig config_;
+  PrimitiveConfig bounds_;
+  int object_dim_;
+  SetNet actor_, actor_target_, q1_, q2_, q1_target_, q2_target_;
+  nn::Adam<float> actor_opt_, critic1_opt_, critic2_opt_;
+  int64_t updates_ = 0;
+  // Scratch reused across calls.
+  nn::Mat<float> extra_, grad_, empty_;
+  std::vector<int> query_;
+};
+
+}  // namespace flatslide

@@ -1,0 +1,62 @@
+// A per-object network with a scene context (weight sharing, DeepSets):
+//   e_j   = enc(x_j)                 for every object j of a state
+//   c     = mean of e_j over the state's objects
+//   out_k = head([e_k; c; extra_k])  for the queried objects k
+// The same weights serve every object and any object count; the context
+// lets object k's output depend on the rest of the scene.
+//
+// Batch layout (nn/types.h): one object per column. `x` holds the objects of
+// several states, state by state; `offsets` (size S + 1) says state s owns
+// columns [offsets[s], offsets[s + 1]). `query` lists the columns whose
+// output is wanted and `extra` adds extra_dim rows per queried column (the
+// action, for a critic). Not thread-safe; no allocation once sizes were seen.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "flatslide/nn/sequential.h"
+
+namespace flatslide {
+
+struct SetNetSpec {
+  std::vector<int> encoder = {128, 128};  // hidden widths of enc (last = width of e)
+  std::vector<int> head = {128};          // hidden widths of head
+  bool tanh_output = false;               // outputs squashed to (-1, 1)
+};
+
+class SetNet {
+ public:
+  using Mat = nn::Mat<float>;
+  SetNet(int object_dim, int extra_dim, int out_dim, const SetNetSpec& spec);
+
+  // Returns out_dim x query.size(). `x` must stay alive and unchanged until
+  // backward(). Throws std::invalid_argument on inconsistent sizes.
+  nn::CMap<float> forward(const nn::CRef<float>& x, const std::vector<int>& offsets,
+                          const std::vector<int>& query, const nn::CRef<float>& extra);
+  // dy: out_dim x query.size() of the last forward. Accumulates parameter
+  // gradients; returns dL/d extra (extra_dim x query.size()).
+  nn::CMap<float> backward(const nn::CRef<float>& dy);
+
+  std::vector<nn::ParamView<float>> params() const;
+  void zero_grad();
+  void init(uint64_t seed);
+  std::string describe() const;
+  int object_dim() const { return object_dim_; }
+  int extra_dim() const { return extra_dim_; }
+  int out_dim() const { return out_dim_; }
+  // Polyak update toward `source` (same architecture), tau in [0, 1].
+  void soft_update_from(const SetNet& source, double tau);
+  nn::Sequential<float>& encoder() { return enc_; }
+  nn::Sequential<float>& head() { return head_; }
+
+ private:
+  int object_dim_, extra_dim_, out_dim_, width_;
+  nn::Sequential<float> enc_, head_;
+  // State of the last forward.
+  std::vector<int> offsets_, query_, state_of_;
+  Mat context_, head_in_, d_enc_, d_context_;
+  nn::Buffer<float> d_extra_;
+};
+
+}  // namespace flatslide

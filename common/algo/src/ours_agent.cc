@@ -1,0 +1,196 @@
+#include "flatslide/ours_agent.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "flatslide/observation.h"
+#include "flatslide/random.h"
+
+namespace flatslide {
+
+namespace {
+constexpr float kPi = std::numbers::pi_v<float>;
+constexpr int kActionDim = 2;  // (a_d, a_theta)
+constexpr int kCriticActionDim = 3;  // (a_d, cos theta, sin theta)
+
+// Wraps an angle in action units (theta / pi) into [-1, 1).
+float wrap_unit(float a) { return a - 2.0f * std::floor((a + 1.0f) / 2.0f); }
+
+std::vector<int> all_columns(int n) {
+  std::vector<int> q(n);
+  for (int j = 0; j < n; ++j) q[j] = j;
+  return q;
+}
+}  // namespace
+
+OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveConfig& bounds)
+    : config_(config),
+      bounds_(bounds),
+      object_dim_(object_dim),
+      actor_(object_dim, 0, kActionDim, config.actor),
+      actor_target_(object_dim, 0, kActionDim, config.actor),
+      q1_(object_dim, kCriticActionDim, 1, config.critic),
+      q2_(object_dim, kCriticActionDim, 1, config.critic),
+      q1_target_(object_dim, kCriticActionDim, 1, config.critic),
+      q2_target_(object_dim, kCriticActionDim, 1, config.critic),
+      actor_opt_(actor_.params(), {config.actor_lr}),
+      critic1_opt_(q1_.params(), {config.critic_lr}),
+      critic2_opt_(q2_.params(), {config.critic_lr}) {
+  actor_.init(config.seed);
+  q1_.init(config.seed + 1);
+  q2_.init(config.seed + 2);
+  actor_target_.soft_update_from(actor_, 1.0);
+  q1_target_.soft_update_from(q1_, 1.0);
+  q2_target_.soft_update_from(q2_, 1.0);
+}
+
+void OursAgent::critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const {
+  out.resize(kCriticActionDim, a.cols());
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    out(0, j) = a(0, j);
+    out(1, j) = std::cos(kPi * a(1, j));
+    out(2, j) = std::sin(kPi * a(1, j));
+  }
+}
+
+ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
+                            std::mt19937_64& rng) {
+  ActionChoice c;
+  if (n <= 0) return c;
+  const Eigen::Map<const nn::Mat<float>> xs(x, object_dim_, n);
+  const std::vector<int> offsets = {0, n};
+  query_ = all_columns(n);
+  empty_.resize(0, n);
+  const nn::Mat<float> a = actor_.forward(xs, offsets, query_, empty_);
+  critic_inputs(a, extra_);
+  const auto q = q1_.forward(xs, offsets, query_, extra_);
+  std::vector<int> slidable;
+  c.q.assign(n, std::numeric_limits<float>::quiet_NaN());
+  for (int j = 0; j < n; ++j) {
+    if (!ObservationBuilder::slidable(x + static_cast<size_t>(j) * object_dim_)) continue;
+    slidable.push_back(j);
+    c.q[j] = q(0, j);
+    if (c.object < 0 || q(0, j) > q(0, c.object)) c.object = j;
+  }
+  if (slidable.empty()) return c;
+  if (explore.epsilon > 0 && uniform01(rng) < explore.epsilon) {
+    c.object = slidable[uniform_index(rng, slidable.size())];
+  }
+  c.a_d = a(0, c.object);
+  c.a_theta = a(1, c.object);
+  if (explore.delta > 0) {
+    c.a_d = std::clamp(c.a_d + float(explore.delta * standard_normal(rng)), -1.0f, 1.0f);
+    c.a_theta = wrap_unit(c.a_theta + float(explore.delta * standard_normal(rng)));
+  }
+  return c;
+}
+
+SlideAction OursAgent::to_slide(const ActionChoice& c) const {
+  const double d = bounds_.d_min + 0.5 * (c.a_d + 1.0) * (bounds_.d_max - bounds_.d_min);
+  return {c.object, d, std::numbers::pi * c.a_theta};
+}
+
+void OursAgent::encode(double distance, double angle, float& a_d, float& a_theta) const {
+  const double span = bounds_.d_max - bounds_.d_min;
+  a_d = span > 0 ? float(std::clamp(2 * (distance - bounds_.d_min) / span - 1, -1.0, 1.0)) : 0.f;
+  a_theta = wrap_unit(float(angle / std::numbers::pi));
+}
+
+void OursAgent::target_values(const AgentBatch& b, std::mt19937_64& rng,
+                              std::vector<float>& y) {
+  const int n = static_cast<int>(b.x_next.cols());
+  query_ = all_columns(n);
+  empty_.resize(0, n);
+  nn::Mat<float> a = actor_target_.forward(b.x_next, b.offsets_next, query_, empty_);
+  const double clip = config_.target_noise_clip;
+  for (int j = 0; j < n; ++j) {
+    const auto noise = [&] {
+      return float(std::clamp(config_.target_noise * standard_normal(rng), -clip, clip));
+    };
+    a(0, j) = std::clamp(a(0, j) + noise(), -1.0f, 1.0f);
+    a(1, j) = wrap_unit(a(1, j) + noise());
+  }
+  critic_inputs(a, extra_);
+  const nn::Mat<float> q1 = q1_target_.forward(b.x_next, b.offsets_next, query_, extra_);
+  const nn::Mat<float> q2 = q2_target_.forward(b.x_next, b.offsets_next, query_, extra_);
+  y.resize(b.size());
+  for (int s = 0; s < b.size(); ++s) {
+    float best = -std::numeric_limits<float>::infinity();
+    for (int j = b.offsets_next[s]; j < b.offsets_next[s + 1]; ++j) {
+      if (!ObservationBuilder::slidable(b.x_next.col(j).data())) continue;
+      best = std::max(best, std::min(q1(0, j), q2(0, j)));
+    }
+    const bool bootstrap = std::isfinite(best) && b.discount[s] > 0;
+    y[s] = b.reward[s] + (bootstrap ? b.discount[s] * best : 0.0f);
+  }
+}
+
+double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
+                              UpdateStats& stats) {
+  critic_inputs(b.action, extra_);
+  const Eigen::Map<const nn::Mat<float>> target(y.data(), 1, b.size());
+  double loss = 0;
+  SetNet* nets[2] = {&q1_, &q2_};
+  nn::Adam<float>* opts[2] = {&critic1_opt_, &critic2_opt_};
+  for (int i = 0; i < 2; ++i) {
+    nets[i]->zero_grad();
+    const auto q = nets[i]->forward(b.x, b.offsets, b.executed, extra_);
+    if (i == 0) stats.q_mean = q.mean();
+    loss += nn::mse_loss<float>(q, target, grad_);
+    nets[i]->backward(grad_);
+    const double norm = nn::clip_grad_norm(nets[i]->params(), config_.grad_clip);
+    if (i == 0) stats.critic_grad_norm = norm;
+    if (std::isfinite(norm)) opts[i]->step();
+  }
+  return loss;
+}
+
+double OursAgent::actor_step(const AgentBatch& b) {
+  query_.clear();
+  for (int j = 0; j < b.x.cols(); ++j) {
+    if (ObservationBuilder::slidable(b.x.col(j).data())) query_.push_back(j);
+  }
+  if (query_.empty()) return 0;
+  const int count = static_cast<int>(query_.size());
+  empty_.resize(0, count);
+  actor_.zero_grad();
+  const nn::Mat<float> a = actor_.forward(b.x, b.offsets, query_, empty_);
+  critic_inputs(a, extra_);
+  q1_.zero_grad();
+  const auto q = q1_.forward(b.x, b.offsets, query_, extra_);
+  const double loss = -q.mean();
+  grad_.setConstant(1, count, -1.0f / float(count));
+  const auto d_extra = q1_.backward(grad_);
+  nn::Mat<float> d_action(kActionDim, count);
+  for (int j = 0; j < count; ++j) {
+    const float theta = kPi * a(1, j);
+    d_action(0, j) = d_extra(0, j);
+    d_action(1, j) = kPi * (-std::sin(theta) * d_extra(1, j) + std::cos(theta) * d_extra(2, j));
+  }
+  actor_.backward(d_action);
+  q1_.zero_grad();  // the actor loss must not move the critic
+  if (std::isfinite(nn::clip_grad_norm(actor_.params(), config_.grad_clip))) actor_opt_.step();
+  return loss;
+}
+
+UpdateStats OursAgent::update(const AgentBatch& b, std::mt19937_64& rng) {
+  UpdateStats stats;
+  std::vector<float> y;
+  target_values(b, rng, y);
+  double sum = 0;
+  for (float v : y) sum += v;
+  stats.target_mean = b.size() > 0 ? sum / b.size() : 0;
+  stats.critic_loss = critic_step(b, y, stats);
+  ++updates_;
+  if (updates_ % config_.policy_delay == 0) {
+    stats.actor_loss = actor_step(b);
+    stats.actor_updated = true;
+    actor_target_.soft_update_from(actor_, config_.tau);
+    q1_target_.soft_update_from(q1_, config_.tau);
+    q2_target_.soft_update_from(q2_, config_.tau);
+  }
+  return stats;
+}
+
+}  // namespace flatslide

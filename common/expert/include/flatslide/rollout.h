@@ -1,0 +1,30 @@
+// Running one episode of a Policy in a SlideEnv.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "flatslide/env.h"
+#include "flatslide/policy.h"
+
+namespace flatslide {
+
+struct EpisodeSummary {
+  EpisodeEnd end = EpisodeEnd::kNone;
+  int actions = 0;                   // steps taken (rejected primitives count)
+  std::vector<SlideAction> taken;    // the actions, in order
+  bool success() const { return end == EpisodeEnd::kSuccess; }
+};
+
+// Called after every step with the action and its result (e.g. to record a
+// demonstration buffer). May be empty.
+using StepObserver = std::function<void(const SlideAction&, const StepResult&)>;
+
+// Resets `env` to `scene`, calls policy.begin_episode(env, episode_seed), then
+// steps policy.act() until the episode ends (success, fall, instability or
+// TaskConfig::max_steps). A scene that starts solved takes no action.
+EpisodeSummary run_episode(SlideEnv& env, Policy& policy, const Scene& scene,
+                           uint64_t episode_seed, const StepObserver& observer = {});
+
+}  // namespace flatslide

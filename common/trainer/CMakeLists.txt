@@ -1,0 +1,5 @@
+# flatslide_trainer: environment, replay and learner in one process.
+add_library(flatslide_trainer src/trainer.cc src/metrics.cc)
+target_include_directories(flatslide_trainer PUBLIC include PRIVATE src)
+target_link_libraries(flatslide_trainer PUBLIC flatslide_algo flatslide_config
+  PRIVATE flatslide_scenegen flatslide_warnings)

@@ -1,0 +1,67 @@
+// The in-process trainer: environment, replay and learner in one process,
+// from the same components the distributed system uses (no transport here).
+//
+// Loop: every env step inserts its transitions into the train buffer and
+// owes `updates_per_step` learner updates, paid once the buffer holds
+// `warmup_steps` transitions. The first warmup_steps actions come from the
+// uniform random policy; then the agent acts with exploration decaying
+// linearly from explore_start to explore_end over explore_decay_steps.
+// Writes JSON lines to <out_dir>/metrics.jsonl: "episode" (each episode),
+// "update" (every log_every updates: losses, Q statistics, updates/s) and
+// "eval" (greedy success on a fixed, seeded scene set). A progress line goes
+// to stderr.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "flatslide/app_config.h"
+#include "flatslide/ours_agent.h"
+#include "flatslide/observation.h"
+#include "flatslide/replay_config.h"
+
+namespace flatslide {
+
+struct TrainerConfig {
+  int64_t env_steps = 20000;         // total environment steps (actions)
+  int objects = 3;                   // objects per training scene
+  int targets = 1;                   // of which targets
+  int64_t warmup_steps = 500;        // random actions before learning starts
+  int batch_size = 128;              // transitions per update
+  double updates_per_step = 0.5;     // learner updates per env step
+  Exploration explore_start{0.3, 0.4};
+  Exploration explore_end{0.05, 0.1};
+  int64_t explore_decay_steps = 10000;
+  int64_t eval_every_steps = 2000;   // 0: no periodic evaluation
+  int eval_episodes = 20;            // scenes per evaluation (fixed seeds)
+  int64_t log_every_updates = 200;
+  std::string out_dir = "runs/latest";
+  bool progress = true;              // the stderr progress line
+};
+
+struct EvalResult {
+  int episodes = 0;
+  double success_rate = 0;           // fraction
+  double mean_actions = 0;           // over all episodes
+  int falls = 0;
+};
+
+class InProcessTrainer {
+ public:
+  InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer, const OursConfig& agent,
+                   const ObservationConfig& observation, const ReplayConfig& replay);
+  ~InProcessTrainer();
+  // Runs to env_steps; returns the last evaluation.
+  EvalResult run();
+  // Greedy evaluation on `episodes` scenes of `objects`/`targets` from
+  // seeds derived from `seed` (the same scenes every call).
+  EvalResult evaluate(int episodes, int objects, int targets, uint64_t seed);
+  OursAgent& agent();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flatslide

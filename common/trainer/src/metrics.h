@@ -1,0 +1,31 @@
+// JSON-lines metrics of a training run (internal to common/trainer).
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "flatslide/ours_agent.h"
+
+namespace flatslide {
+
+class MetricsWriter {
+ public:
+  // Creates the directory and truncates the file. Throws std::runtime_error
+  // naming the path when it cannot be opened.
+  explicit MetricsWriter(const std::string& path);
+  ~MetricsWriter();
+  MetricsWriter(const MetricsWriter&) = delete;
+  MetricsWriter& operator=(const MetricsWriter&) = delete;
+
+  void episode(int64_t env_steps, int64_t episode, int objects, int targets, int actions,
+               const std::string& end);
+  void update(int64_t env_steps, int64_t updates, const UpdateStats& s, double updates_per_s,
+              size_t buffer_size);
+  void eval(int64_t env_steps, int64_t updates, int objects, int targets, int episodes,
+            double success_rate, double mean_actions, int falls);
+
+ private:
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace flatslide

@@ -1,0 +1,197 @@
+#include "flatslide/trainer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include "flatslide/agent_policy.h"
+#include "flatslide/batch_builder.h"
+#include "flatslide/random_policy.h"
+#include "flatslide/recorder.h"
+#include "flatslide/replay_buffer.h"
+#include "flatslide/rollout.h"
+#include "flatslide/scenegen.h"
+#include "metrics.h"
+
+namespace flatslide {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+constexpr uint64_t kEvalSeedSalt = 0xE7A1'5EED'0000'0001ull;
+
+ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
+  r.samples_per_insert = 0;  // the trainer paces updates itself
+  r.min_size_to_sample =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max<int64_t>(1, t.warmup_steps)), 1,
+                              r.capacity_transitions);
+  return r;
+}
+
+Exploration lerp(const Exploration& a, const Exploration& b, double f) {
+  f = std::clamp(f, 0.0, 1.0);
+  return {a.epsilon + f * (b.epsilon - a.epsilon), a.delta + f * (b.delta - a.delta)};
+}
+}  // namespace
+
+struct InProcessTrainer::Impl {
+  AppConfig app;
+  TrainerConfig tc;
+  EnvConfig env_cfg;
+  SlideEnv env, eval_env;
+  ObservationBuilder obs;
+  OursAgent agent;
+  ReplayBuffer buffer;
+  EpisodeRecorder recorder;
+  BatchBuilder builder;
+  RandomPolicy random_policy;
+  AgentPolicy policy;
+  std::mt19937_64 update_rng;
+  MetricsWriter metrics;
+  std::vector<Transition> sample;
+  AgentBatch batch;
+  int64_t env_steps = 0, episodes = 0, updates = 0, rejected_transitions = 0;
+  double updates_due = 0;
+  std::deque<bool> recent;  // last 100 episode outcomes
+  UpdateStats last;
+  EvalResult last_eval;
+  Clock::time_point start = Clock::now(), last_progress = start;
+
+  Impl(const AppConfig& a, const TrainerConfig& t, const OursConfig& oc,
+       const ObservationConfig& ob, const ReplayConfig& rc)
+      : app(a), tc(t), env_cfg{a.sim, a.task, a.reward}, env(env_cfg), eval_env(env_cfg),
+        obs(ob, a.sim.workspace, a.task), agent(obs.object_dim(), oc, a.sim.primitive),
+        buffer(train_buffer_options(trainer_replay(rc, t))),
+        recorder(rc.n_step, rc.gamma), builder(obs, agent), random_policy(a.seed),
+        policy(agent, obs), update_rng(a.seed + 7), metrics(t.out_dir + "/metrics.jsonl") {}
+
+  Scene training_scene(uint64_t episode) const {
+    return random_scene(app.table, app.sim.workspace, app.scenes, tc.objects, tc.targets,
+                        derive_seed(app.seed, episode));
+  }
+  void run_episode_step();
+  void learn();
+  void log_episode();
+  void progress(bool final);
+};
+
+void InProcessTrainer::Impl::learn() {
+  updates_due += tc.updates_per_step;
+  const auto b = static_cast<std::size_t>(tc.batch_size);
+  while (updates_due >= 1 && buffer.can_sample(b)) {
+    buffer.sample(b, sample);
+    builder.build(sample, batch);
+    last = agent.update(batch, update_rng);
+    ++updates;
+    updates_due -= 1;
+    if (tc.log_every_updates > 0 && updates % tc.log_every_updates == 0) {
+      const double secs = std::chrono::duration<double>(Clock::now() - start).count();
+      metrics.update(env_steps, updates, last, updates / std::max(secs, 1e-9), buffer.size());
+    }
+  }
+}
+
+void InProcessTrainer::Impl::run_episode_step() {
+  const bool warm = env_steps < tc.warmup_steps;
+  const double f = double(env_steps - tc.warmup_steps) / double(std::max<int64_t>(1, tc.explore_decay_steps));
+  policy.set_exploration(lerp(tc.explore_start, tc.explore_end, f));
+  const SlideAction a = warm ? random_policy.act(env) : policy.act(env);
+  const StepResult r = env.step(a);
+  recorder.observe(a, r);
+  ++env_steps;
+  for (Transition& t : recorder.transitions()) {
+    try {
+      buffer.insert(std::move(t));
+    } catch (const std::invalid_argument& e) {
+      ++rejected_transitions;  // counted in the metrics, never stored
+      std::fprintf(stderr, "\ntrainer: dropped a transition: %s\n", e.what());
+    }
+  }
+  recorder.clear_output();
+  learn();
+}
+
+void InProcessTrainer::Impl::log_episode() {
+  const bool success = env.end() == EpisodeEnd::kSuccess;
+  recent.push_back(success);
+  if (recent.size() > 100) recent.pop_front();
+  metrics.episode(env_steps, episodes, tc.objects, tc.targets, env.steps(),
+                  std::string(episode_end_name(env.end())));
+}
+
+void InProcessTrainer::Impl::progress(bool final) {
+  const auto now = Clock::now();
+  if (!tc.progress || (!final && now - last_progress < std::chrono::seconds(1))) return;
+  last_progress = now;
+  int wins = 0;
+  for (bool s : recent) wins += s ? 1 : 0;
+  const double secs = std::chrono::duration<double>(now - start).count();
+  std::fprintf(stderr,
+               "\r[train] step %lld/%lld  episodes %lld  success(last %zu) %3.0f%%  updates %lld "
+               "(%.1f/s)  buffer %zu  critic %.3f  Q %.2f  eval %3.0f%%   %s",
+               (long long)env_steps, (long long)tc.env_steps, (long long)episodes, recent.size(),
+               recent.empty() ? 0.0 : 100.0 * wins / recent.size(), (long long)updates,
+               updates / std::max(secs, 1e-9), buffer.size(), last.critic_loss, last.q_mean,
+               100 * last_eval.success_rate, final ? "\n" : "");
+}
+
+InProcessTrainer::InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer,
+                                   const OursConfig& agent, const ObservationConfig& observation,
+                                   const ReplayConfig& replay)
+    : impl_(std::make_unique<Impl>(app, trainer, agent, observation, replay)) {}
+
+InProcessTrainer::~InProcessTrainer() = default;
+
+OursAgent& InProcessTrainer::agent() { return impl_->agent; }
+
+EvalResult InProcessTrainer::run() {
+  Impl& s = *impl_;
+  int64_t next_eval = s.tc.eval_every_steps;
+  while (s.env_steps < s.tc.env_steps) {
+    s.env.reset(s.training_scene(s.episodes));
+    s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, false});
+    s.policy.begin_episode(s.env, derive_seed(s.app.seed + 1, s.episodes));
+    while (!s.env.done() && s.env_steps < s.tc.env_steps) {
+      s.run_episode_step();
+      s.progress(false);
+    }
+    if (!s.env.done()) s.recorder.finish();  // cut by the budget
+    ++s.episodes;
+    s.log_episode();
+    if (s.tc.eval_every_steps > 0 && s.env_steps >= next_eval) {
+      s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
+      next_eval += s.tc.eval_every_steps;
+    }
+  }
+  s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
+  s.progress(true);
+  return s.last_eval;
+}
+
+EvalResult InProcessTrainer::evaluate(int episodes, int objects, int targets, uint64_t seed) {
+  Impl& s = *impl_;
+  AgentPolicy greedy(s.agent, s.obs);
+  EvalResult r;
+  double actions = 0;
+  for (int i = 0; i < episodes; ++i) {
+    const Scene scene = random_scene(s.app.table, s.app.sim.workspace, s.app.scenes, objects,
+                                     targets, derive_seed(seed ^ kEvalSeedSalt, i));
+    const EpisodeSummary e = run_episode(s.eval_env, greedy, scene, seed + i);
+    r.success_rate += e.success() ? 1 : 0;
+    r.falls += e.end == EpisodeEnd::kFell ? 1 : 0;
+    actions += e.actions;
+    ++r.episodes;
+  }
+  if (r.episodes > 0) {
+    r.success_rate /= r.episodes;
+    r.mean_actions = actions / r.episodes;
+  }
+  s.metrics.eval(s.env_steps, s.updates, objects, targets, r.episodes, r.success_rate,
+                 r.mean_actions, r.falls);
+  return r;
+}
+
+}  // namespace flatslide

@@ -1,0 +1,1 @@
+flatslide_test(algo_test SOURCES set_net_test.cc ours_agent_test.cc LIBS flatslide_algo)

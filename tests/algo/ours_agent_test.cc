@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "flatslide/masks.h"
+#include "flatslide/ours_agent.h"
+
+namespace flatslide {
+namespace {
+
+constexpr int kDim = kObjectFeatureSize + 4;
+
+// A synthetic batch: states of 1-3 objects with random features (all
+// slidable: fell flag 0, reach ratio 0.5).
+AgentBatch synthetic_batch(int size, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto u = [&] { return float((rng() >> 11) * 0x1.0p-53) * 2 - 1; };
+  AgentBatch b;
+  b.offsets = {0};
+  b.offsets_next = {0};
+  std::vector<float> cols, next;
+  for (int s = 0; s < size; ++s) {
+    const int n = 1 + s % 3;
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < kDim; ++i) {
+        const bool flag_slot = i == kFeatFell || i == kFeatReachRatio;
+        cols.push_back(flag_slot ? (i == kFeatFell ? 0.f : 0.5f) : u());
+        next.push_back(flag_slot ? (i == kFeatFell ? 0.f : 0.5f) : u());
+      }
+    }
+    b.offsets.push_back(b.offsets.back() + n);
+    b.offsets_next.push_back(b.offsets_next.back() + n);
+    b.executed.push_back(b.offsets[s] + int(rng() % n));
+    b.reward.push_back(s % 4 == 0 ? 0.f : -1.f);
+    b.discount.push_back(s % 4 == 0 ? 0.f : 0.95f);
+  }
+  b.x = Eigen::Map<nn::Mat<float>>(cols.data(), kDim, b.offsets.back());
+  b.x_next = Eigen::Map<nn::Mat<float>>(next.data(), kDim, b.offsets_next.back());
+  b.action = nn::Mat<float>::Random(2, size);
+  return b;
+}
+
+TEST(OursAgentTest, SameSeedGivesBitIdenticalWeightsAfterUpdates) {
+  const AgentBatch batch = synthetic_batch(32, 5);
+  auto run = [&] {
+    OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{});
+    std::mt19937_64 rng(9);
+    for (int i = 0; i < 6; ++i) agent.update(batch, rng);
+    std::vector<float> w;
+    for (const auto& p : agent.actor().params()) w.insert(w.end(), p.data, p.data + p.size);
+    for (const auto& p : agent.critic(1).params()) w.insert(w.end(), p.data, p.data + p.size);
+    return w;
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(OursAgentTest, CriticFitsTerminalRewards) {
+  // All transitions terminal: the critic's target is the reward itself.
+  AgentBatch batch = synthetic_batch(64, 7);
+  for (float& d : batch.discount) d = 0;
+  OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{});
+  std::mt19937_64 rng(1);
+  const double first = agent.update(batch, rng).critic_loss;
+  double last = first;
+  for (int i = 0; i < 300; ++i) last = agent.update(batch, rng).critic_loss;
+  EXPECT_LT(last, 0.1 * first);
+}
+
+TEST(OursAgentTest, ActionsMapToTheConfiguredBoundsAndBack) {
+  OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{0.01, 0.15});
+  ActionChoice c;
+  c.object = 2;
+  c.a_d = 1.0f;
+  c.a_theta = -0.5f;
+  const SlideAction a = agent.to_slide(c);
+  EXPECT_NEAR(a.distance, 0.15, 1e-7);
+  EXPECT_NEAR(a.angle, -std::numbers::pi / 2, 1e-6);
+  float a_d, a_theta;
+  agent.encode(0.08, 3.0 * std::numbers::pi / 2, a_d, a_theta);
+  EXPECT_NEAR(a_d, 0.0, 1e-6);
+  EXPECT_NEAR(a_theta, -0.5, 1e-6);  // 3 pi / 2 wraps to -pi / 2
+}
+
+TEST(OursAgentTest, ActPicksOnlySlidableObjects) {
+  OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{});
+  std::vector<float> x(3 * kDim, 0.1f);
+  for (int j = 0; j < 3; ++j) x[j * kDim + kFeatReachRatio] = 0.5f;
+  x[0 * kDim + kFeatFell] = 1.0f;   // fallen
+  x[2 * kDim + kFeatReachRatio] = 1.2f;  // out of reach
+  std::mt19937_64 rng(3);
+  for (double eps : {0.0, 1.0}) {
+    const ActionChoice c = agent.act(x.data(), 3, {eps, 0.3}, rng);
+    EXPECT_EQ(c.object, 1);
+    EXPECT_TRUE(std::isnan(c.q[0]));
+    EXPECT_GE(c.a_d, -1.0f);
+    EXPECT_LE(c.a_d, 1.0f);
+  }
+}
+
+}  // namespace
+}  // namespace flatslide

@@ -1,0 +1,139 @@
+// plot_metrics: draws the learning curve of a training run from its
+// metrics.jsonl (written by the trainer) as a PNG. See --help.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+namespace flatslide {
+namespace {
+
+// The number after "key": in a flat JSON line, or NaN.
+double number_field(const std::string& line, const std::string& key) {
+  const std::string k = "\"" + key + "\":";
+  const size_t at = line.find(k);
+  if (at == std::string::npos) return std::nan("");
+  return std::strtod(line.c_str() + at + k.size(), nullptr);
+}
+
+bool has(const std::string& line, const std::string& text) {
+  return line.find(text) != std::string::npos;
+}
+
+struct Curve {
+  std::vector<cv::Point2d> points;  // (env steps, success %)
+  cv::Scalar colour;
+  std::string label;
+};
+
+struct Series {
+  Curve train{{}, {200, 120, 40}, "training episodes (success, rolling 100)"};
+  Curve eval{{}, {40, 40, 200}, "greedy evaluation (success)"};
+  double max_steps = 1;
+};
+
+Series read_series(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  Series s;
+  std::deque<int> recent;
+  int wins = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    const double steps = number_field(line, "env_steps");
+    if (std::isnan(steps)) continue;
+    s.max_steps = std::max(s.max_steps, steps);
+    if (has(line, "\"type\":\"episode\"")) {
+      const int win = has(line, "\"success\":true") ? 1 : 0;
+      recent.push_back(win);
+      wins += win;
+      if (recent.size() > 100) {
+        wins -= recent.front();
+        recent.pop_front();
+      }
+      s.train.points.push_back({steps, 100.0 * wins / recent.size()});
+    } else if (has(line, "\"type\":\"eval\"")) {
+      s.eval.points.push_back({steps, 100.0 * number_field(line, "success_rate")});
+    }
+  }
+  return s;
+}
+
+void draw(const Series& s, const std::string& title, const std::string& out) {
+  const int w = 900, h = 520, left = 70, right = 20, top = 50, bottom = 60;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  auto px = [&](cv::Point2d p) {
+    return cv::Point(left + int((w - left - right) * p.x / s.max_steps),
+                     h - bottom - int((h - top - bottom) * p.y / 100.0));
+  };
+  for (int pct = 0; pct <= 100; pct += 20) {
+    cv::line(img, px({0, double(pct)}), px({s.max_steps, double(pct)}), {225, 225, 225}, 1);
+    cv::putText(img, std::to_string(pct) + "%", px({0, double(pct)}) + cv::Point(-55, 5),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, {80, 80, 80}, 1, cv::LINE_AA);
+  }
+  for (int i = 0; i <= 4; ++i) {
+    const double x = s.max_steps * i / 4;
+    cv::putText(img, std::to_string(int64_t(x)), px({x, 0}) + cv::Point(-20, 20),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, {80, 80, 80}, 1, cv::LINE_AA);
+  }
+  cv::putText(img, "environment steps", {w / 2 - 70, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              {60, 60, 60}, 1, cv::LINE_AA);
+  cv::putText(img, title, {left, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {20, 20, 20}, 1, cv::LINE_AA);
+  int legend_y = top + 15;
+  for (const Curve* c : {&s.train, &s.eval}) {
+    for (size_t i = 1; i < c->points.size(); ++i) {
+      cv::line(img, px(c->points[i - 1]), px(c->points[i]), c->colour, 2, cv::LINE_AA);
+    }
+    for (const auto& p : c->points) {
+      if (c == &s.eval) cv::circle(img, px(p), 4, c->colour, cv::FILLED, cv::LINE_AA);
+    }
+    cv::line(img, {left + 15, legend_y}, {left + 45, legend_y}, c->colour, 2);
+    cv::putText(img, c->label, {left + 55, legend_y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                {40, 40, 40}, 1, cv::LINE_AA);
+    legend_y += 20;
+  }
+  if (!cv::imwrite(out, img)) throw std::runtime_error("cannot write " + out);
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  std::string in, out = "learning_curve.png", title = "learning curve";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::puts("usage: plot_metrics METRICS.jsonl [--out FILE.png] [--title TEXT]\n"
+                "Draws training success (rolling mean of 100 episodes) and greedy\n"
+                "evaluation success against environment steps.");
+      return 0;
+    }
+    if ((a == "--out" || a == "--title") && i + 1 < argc) {
+      (a == "--out" ? out : title) = argv[++i];
+    } else if (in.empty() && a[0] != '-') {
+      in = a;
+    } else {
+      std::fprintf(stderr, "plot_metrics: unexpected argument %s (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  if (in.empty()) {
+    std::fprintf(stderr, "plot_metrics: no metrics file given (see --help)\n");
+    return 2;
+  }
+  try {
+    flatslide::draw(flatslide::read_series(in), title, out);
+    std::printf("%s\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "plot_metrics: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
