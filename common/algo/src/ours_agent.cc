@@ -45,6 +45,8 @@ OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveCo
   q2_target_.soft_update_from(q2_, 1.0);
 }
 
+nn::Mat<float> OursAgent::squash(const nn::CRef<float>& u) { return u.array().tanh().matrix(); }
+
 void OursAgent::critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const {
   out.resize(kCriticActionDim, a.cols());
   for (Eigen::Index j = 0; j < a.cols(); ++j) {
@@ -62,7 +64,7 @@ ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
   const std::vector<int> offsets = {0, n};
   query_ = all_columns(n);
   empty_.resize(0, n);
-  const nn::Mat<float> a = actor_.forward(xs, offsets, query_, empty_);
+  const nn::Mat<float> a = squash(actor_.forward(xs, offsets, query_, empty_));
   critic_inputs(a, extra_);
   const auto q = q1_.forward(xs, offsets, query_, extra_);
   std::vector<int> slidable;
@@ -102,7 +104,7 @@ void OursAgent::target_values(const AgentBatch& b, std::mt19937_64& rng,
   const int n = static_cast<int>(b.x_next.cols());
   query_ = all_columns(n);
   empty_.resize(0, n);
-  nn::Mat<float> a = actor_target_.forward(b.x_next, b.offsets_next, query_, empty_);
+  nn::Mat<float> a = squash(actor_target_.forward(b.x_next, b.offsets_next, query_, empty_));
   const double clip = config_.target_noise_clip;
   for (int j = 0; j < n; ++j) {
     const auto noise = [&] {
@@ -155,20 +157,27 @@ double OursAgent::actor_step(const AgentBatch& b) {
   const int count = static_cast<int>(query_.size());
   empty_.resize(0, count);
   actor_.zero_grad();
-  const nn::Mat<float> a = actor_.forward(b.x, b.offsets, query_, empty_);
+  const nn::Mat<float> u = actor_.forward(b.x, b.offsets, query_, empty_);
+  const nn::Mat<float> a = squash(u);
   critic_inputs(a, extra_);
   q1_.zero_grad();
   const auto q = q1_.forward(b.x, b.offsets, query_, extra_);
-  const double loss = -q.mean();
+  const float reg = float(config_.preact_penalty);
+  const double loss = -q.mean() + reg * u.squaredNorm() / count;
   grad_.setConstant(1, count, -1.0f / float(count));
   const auto d_extra = q1_.backward(grad_);
-  nn::Mat<float> d_action(kActionDim, count);
+  // Chain rule back to u: through (a_d, cos pi a_theta, sin pi a_theta),
+  // then tanh, plus the pre-activation penalty.
+  nn::Mat<float> d_u(kActionDim, count);
   for (int j = 0; j < count; ++j) {
     const float theta = kPi * a(1, j);
-    d_action(0, j) = d_extra(0, j);
-    d_action(1, j) = kPi * (-std::sin(theta) * d_extra(1, j) + std::cos(theta) * d_extra(2, j));
+    const float d_ad = d_extra(0, j);
+    const float d_at =
+        kPi * (-std::sin(theta) * d_extra(1, j) + std::cos(theta) * d_extra(2, j));
+    d_u(0, j) = d_ad * (1 - a(0, j) * a(0, j)) + 2 * reg * u(0, j) / count;
+    d_u(1, j) = d_at * (1 - a(1, j) * a(1, j)) + 2 * reg * u(1, j) / count;
   }
-  actor_.backward(d_action);
+  actor_.backward(d_u);
   q1_.zero_grad();  // the actor loss must not move the critic
   if (std::isfinite(nn::clip_grad_norm(actor_.params(), config_.grad_clip))) actor_opt_.step();
   return loss;

@@ -79,8 +79,11 @@ struct InProcessTrainer::Impl {
 };
 
 void InProcessTrainer::Impl::learn() {
-  updates_due += tc.updates_per_step;
   const auto b = static_cast<std::size_t>(tc.batch_size);
+  // No debt accrues before sampling can start: a warm-up's worth of updates
+  // paid at once on a buffer of warm-up size would only overfit it.
+  if (!buffer.can_sample(b)) return;
+  updates_due += tc.updates_per_step;
   while (updates_due >= 1 && buffer.can_sample(b)) {
     buffer.sample(b, sample);
     builder.build(sample, batch);

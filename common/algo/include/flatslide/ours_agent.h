@@ -47,14 +47,18 @@ struct AgentBatch {
 };
 
 struct OursConfig {
-  SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/true};
+  // The actor's head is linear; the agent squashes it, a = tanh(u), and adds
+  // preact_penalty * mean(u^2) to the actor loss so u stays where tanh has a
+  // gradient (a saturated tanh froze d at d_min in early runs).
+  SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/false};
+  double preact_penalty = 1e-2;
   SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false};
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
   double tau = 0.005;            // Polyak factor of the target networks
   int policy_delay = 2;          // critic updates per actor update
-  double target_noise = 0.2;     // std of the target policy smoothing, action units
-  double target_noise_clip = 0.5;
+  double target_noise = 0.1;     // std of the target policy smoothing, action units
+  double target_noise_clip = 0.3;
   double grad_clip = 10.0;       // global gradient norm
   uint64_t seed = 1;             // weight initialisation
 };
@@ -98,6 +102,8 @@ class OursAgent {
 
  private:
   void critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const;
+  // a = tanh(u) for the actor's raw output u (2 x n).
+  static nn::Mat<float> squash(const nn::CRef<float>& u);
   void target_values(const AgentBatch& b, std::mt19937_64& rng, std::vector<float>& y);
   double critic_step(const AgentBatch& b, const std::vector<float>& y, UpdateStats& stats);
   double actor_step(const AgentBatch& b);

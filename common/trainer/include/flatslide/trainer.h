@@ -1,9 +1,9 @@
 // The in-process trainer: environment, replay and learner in one process,
 // from the same components the distributed system uses (no transport here).
 //
-// Loop: every env step inserts its transitions into the train buffer and
-// owes `updates_per_step` learner updates, paid once the buffer holds
-// `warmup_steps` transitions. The first warmup_steps actions come from the
+// Loop: every env step inserts its transitions into the train buffer and,
+// once the buffer holds `warmup_steps` transitions, owes `updates_per_step`
+// learner updates (fractions carry over). The first warmup_steps actions come from the
 // uniform random policy; then the agent acts with exploration decaying
 // linearly from explore_start to explore_end over explore_decay_steps.
 // Writes JSON lines to <out_dir>/metrics.jsonl: "episode" (each episode),
@@ -30,7 +30,7 @@ struct TrainerConfig {
   int64_t warmup_steps = 500;        // random actions before learning starts
   int batch_size = 128;              // transitions per update
   double updates_per_step = 0.5;     // learner updates per env step
-  Exploration explore_start{0.3, 0.4};
+  Exploration explore_start{0.3, 0.2};
   Exploration explore_end{0.05, 0.1};
   int64_t explore_decay_steps = 10000;
   int64_t eval_every_steps = 2000;   // 0: no periodic evaluation
