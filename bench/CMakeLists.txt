@@ -11,4 +11,12 @@ target_compile_definitions(expert_bench PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_
 if(TARGET flatslide_nn)
   add_executable(nn_bench nn_bench.cc)
   target_link_libraries(nn_bench PRIVATE flatslide_nn flatslide_warnings)
+  flatslide_help_test(nn_bench)
+endif()
+flatslide_help_test(expert_bench)
+
+if(TARGET flatslide_trainer)
+  add_executable(learner_bench learner_bench.cc)
+  target_link_libraries(learner_bench PRIVATE flatslide_trainer flatslide_scenegen flatslide_warnings)
+  flatslide_help_test(learner_bench)
 endif()

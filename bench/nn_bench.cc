@@ -170,7 +170,19 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   flatslide::nn::Options o;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::printf("usage: nn_bench [--updates N] [--batch B]\n"
+                  "Times one learner update of per-object MLPs (actor and twin critics with\n"
+                  "targets) on B columns, one thread; last line is JSON.\n");
+      return 0;
+    }
+  }
+  for (int i = 1; i < argc; i += 2) {
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "nn_bench: %s needs a value (see --help)\n", argv[i]);
+      return 2;
+    }
     if (!std::strcmp(argv[i], "--updates")) {
       o.updates = std::atoi(argv[i + 1]);
     } else if (!std::strcmp(argv[i], "--batch")) {

@@ -16,7 +16,9 @@ void print_help() {
   std::puts(
       "usage: train [--config FILE] [--steps N] [--objects N] [--targets T] [--out DIR]\n"
       "             [--seed S] [--batch B] [--updates-per-step U] [--warmup N]\n"
-      "             [--eval-every N] [--eval-episodes N] [--n-step N] [--no-progress]\n"
+      "             [--eval-every N] [--eval-episodes N] [--n-step N] [--gamma G]\n"
+      "             [--actor-lr LR] [--critic-lr LR] [--layer-norm 0|1] [--demos N]\n"
+      "             [--no-progress]\n"
       "\n"
       "Trains the paper's method (weight-sharing policy, twin Q, TD3) in one\n"
       "process on random scenes of N objects, T of them targets, for N env steps.\n"
@@ -30,6 +32,8 @@ struct Args {
   uint64_t seed = 0;
   bool seed_set = false;
   int n_step = 1;
+  double gamma = 0.95;
+  OursConfig agent;
   TrainerConfig trainer;
 };
 
@@ -59,6 +63,11 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     else if (k == "--eval-every") t.eval_every_steps = std::stoll(v);
     else if (k == "--eval-episodes") t.eval_episodes = std::stoi(v);
     else if (k == "--n-step") a.n_step = std::stoi(v);
+    else if (k == "--actor-lr") a.agent.actor_lr = std::stod(v);
+    else if (k == "--critic-lr") a.agent.critic_lr = std::stod(v);
+    else if (k == "--layer-norm") a.agent.actor.layer_norm = a.agent.critic.layer_norm = v == "1";
+    else if (k == "--gamma") a.gamma = std::stod(v);
+    else if (k == "--demos") t.demo_episodes = std::stoi(v);
     else {
       std::fprintf(stderr, "train: unknown option %s (see --help)\n", k.c_str());
       return false;
@@ -70,10 +79,11 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
 int run(const Args& a) {
   AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
   if (a.seed_set) app.seed = a.seed;
-  OursConfig agent;
+  OursConfig agent = a.agent;
   agent.seed = app.seed;
   ReplayConfig replay;
   replay.n_step = a.n_step;
+  replay.gamma = a.gamma;
   InProcessTrainer trainer(app, a.trainer, agent, ObservationConfig{}, replay);
   std::ofstream(a.trainer.out_dir + "/config.yaml") << dump_app_config(app);
   const EvalResult r = trainer.run();

@@ -100,3 +100,59 @@ TEST(OursAgentTest, ActPicksOnlySlidableObjects) {
 
 }  // namespace
 }  // namespace flatslide
+
+namespace flatslide {
+namespace {
+
+// A contextual bandit through the whole actor-critic pipeline: one object
+// per state, feature 0 is a number c in [-0.8, 0.8], the reward of action
+// (a_d, a_theta) is -|a_d - c| - |a_theta - c / 2| and every step ends the
+// episode. The greedy actor must learn a_d = c and a_theta = c / 2.
+TEST(OursAgentTest, ActorLearnsABanditWhoseBestActionFollowsAFeature) {
+  std::mt19937_64 rng(11);
+  auto u = [&] { return float((rng() >> 11) * 0x1.0p-53) * 2 - 1; };
+  auto column = [&](float c, float* col) {
+    for (int i = 0; i < kDim; ++i) col[i] = 0;
+    col[0] = c;
+    col[kFeatReachRatio] = 0.5f;
+  };
+  OursConfig config;
+  config.actor_lr = 1e-3;
+  config.critic_lr = 1e-3;
+  OursAgent agent(kDim, config, PrimitiveConfig{});
+  const int b = 64;
+  AgentBatch batch;
+  batch.offsets.resize(b + 1);
+  batch.offsets_next.resize(b + 1);
+  batch.executed.resize(b);
+  batch.reward.resize(b);
+  batch.discount.assign(b, 0.0f);
+  batch.action.resize(2, b);
+  batch.x.resize(kDim, b);
+  batch.x_next.resize(kDim, b);
+  for (int step = 0; step < 1500; ++step) {
+    for (int i = 0; i < b; ++i) {
+      const float c = 0.8f * u();
+      column(c, batch.x.col(i).data());
+      column(c, batch.x_next.col(i).data());
+      batch.offsets[i + 1] = batch.offsets_next[i + 1] = i + 1;
+      batch.executed[i] = i;
+      batch.action(0, i) = u();
+      batch.action(1, i) = u();
+      batch.reward[i] =
+          -std::abs(batch.action(0, i) - c) - std::abs(batch.action(1, i) - c / 2);
+    }
+    agent.update(batch, rng);
+  }
+  double error = 0;
+  for (float c : {-0.6f, -0.2f, 0.3f, 0.7f}) {
+    std::vector<float> col(kDim);
+    column(c, col.data());
+    const ActionChoice a = agent.act(col.data(), 1, {}, rng);
+    error += std::abs(a.a_d - c) + std::abs(a.a_theta - c / 2);
+  }
+  EXPECT_LT(error / 4, 0.15);
+}
+
+}  // namespace
+}  // namespace flatslide

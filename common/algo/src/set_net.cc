@@ -13,6 +13,7 @@ nn::Sequential<float> make_encoder(int in, const SetNetSpec& spec) {
   s.in = in;
   s.hidden = std::vector<int>(spec.encoder.begin(), spec.encoder.end() - 1);
   s.out = spec.encoder.back();
+  s.layer_norm = spec.layer_norm;
   nn::Sequential<float> net = nn::make_mlp<float>(s);
   net.emplace<nn::ReLU<float>>(spec.encoder.back());
   return net;
@@ -24,6 +25,7 @@ nn::Sequential<float> make_head(int in, int out, const SetNetSpec& spec) {
   s.hidden = spec.head;
   s.out = out;
   s.tanh_output = spec.tanh_output;
+  s.layer_norm = spec.layer_norm;
   return nn::make_mlp<float>(s);
 }
 }  // namespace

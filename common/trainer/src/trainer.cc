@@ -10,6 +10,8 @@
 
 #include "flatslide/agent_policy.h"
 #include "flatslide/batch_builder.h"
+#include "flatslide/expert.h"
+#include "flatslide/mixed_sampler.h"
 #include "flatslide/random_policy.h"
 #include "flatslide/recorder.h"
 #include "flatslide/replay_buffer.h"
@@ -45,7 +47,11 @@ struct InProcessTrainer::Impl {
   ObservationBuilder obs;
   OursAgent agent;
   ReplayBuffer buffer;
+  ReplayBuffer demo;
+  MixedSampler sampler;
   EpisodeRecorder recorder;
+  int recorder_n_step;
+  double recorder_gamma;
   BatchBuilder builder;
   RandomPolicy random_policy;
   AgentPolicy policy;
@@ -65,13 +71,17 @@ struct InProcessTrainer::Impl {
       : app(a), tc(t), env_cfg{a.sim, a.task, a.reward}, env(env_cfg), eval_env(env_cfg),
         obs(ob, a.sim.workspace, a.task), agent(obs.object_dim(), oc, a.sim.primitive),
         buffer(train_buffer_options(trainer_replay(rc, t))),
-        recorder(rc.n_step, rc.gamma), builder(obs, agent), random_policy(a.seed),
+        demo(demo_buffer_options(trainer_replay(rc, t))),
+        sampler(buffer, demo, t.demo_episodes > 0 ? rc.demo_fraction : 0.0),
+        recorder(rc.n_step, rc.gamma), recorder_n_step(rc.n_step), recorder_gamma(rc.gamma),
+        builder(obs, agent), random_policy(a.seed),
         policy(agent, obs), update_rng(a.seed + 7), metrics(t.out_dir + "/metrics.jsonl") {}
 
   Scene training_scene(uint64_t episode) const {
     return random_scene(app.table, app.sim.workspace, app.scenes, tc.objects, tc.targets,
                         derive_seed(app.seed, episode));
   }
+  void record_demonstrations();
   void run_episode_step();
   void learn();
   void log_episode();
@@ -82,10 +92,10 @@ void InProcessTrainer::Impl::learn() {
   const auto b = static_cast<std::size_t>(tc.batch_size);
   // No debt accrues before sampling can start: a warm-up's worth of updates
   // paid at once on a buffer of warm-up size would only overfit it.
-  if (!buffer.can_sample(b)) return;
+  if (!buffer.can_sample(1) || !sampler.can_sample(b)) return;
   updates_due += tc.updates_per_step;
-  while (updates_due >= 1 && buffer.can_sample(b)) {
-    buffer.sample(b, sample);
+  while (updates_due >= 1 && sampler.can_sample(b)) {
+    sampler.sample(b, sample);
     builder.build(sample, batch);
     last = agent.update(batch, update_rng);
     ++updates;
@@ -94,6 +104,30 @@ void InProcessTrainer::Impl::learn() {
       const double secs = std::chrono::duration<double>(Clock::now() - start).count();
       metrics.update(env_steps, updates, last, updates / std::max(secs, 1e-9), buffer.size());
     }
+  }
+}
+
+void InProcessTrainer::Impl::record_demonstrations() {
+  ScriptedExpert expert;
+  EpisodeRecorder demo_recorder(recorder_n_step, recorder_gamma);
+  int successes = 0;
+  for (int i = 0; i < tc.demo_episodes; ++i) {
+    const Scene scene = random_scene(app.table, app.sim.workspace, app.scenes, tc.objects,
+                                     tc.targets, derive_seed(app.seed ^ 0xD3D0, i));
+    env.reset(scene);
+    demo_recorder.begin(env, {static_cast<uint64_t>(i), /*actor_id=*/0, false});
+    expert.begin_episode(env, i);
+    while (!env.done()) {
+      const SlideAction a = expert.act(env);
+      demo_recorder.observe(a, env.step(a));
+    }
+    successes += env.end() == EpisodeEnd::kSuccess ? 1 : 0;
+    for (Transition& t : demo_recorder.transitions()) demo.insert(std::move(t));
+    demo_recorder.clear_output();
+  }
+  if (tc.progress && tc.demo_episodes > 0) {
+    std::fprintf(stderr, "[train] %d expert demonstrations (%d successful), %zu transitions\n",
+                 tc.demo_episodes, successes, demo.size());
   }
 }
 
@@ -153,6 +187,7 @@ OursAgent& InProcessTrainer::agent() { return impl_->agent; }
 EvalResult InProcessTrainer::run() {
   Impl& s = *impl_;
   int64_t next_eval = s.tc.eval_every_steps;
+  s.record_demonstrations();
   while (s.env_steps < s.tc.env_steps) {
     s.env.reset(s.training_scene(s.episodes));
     s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, false});

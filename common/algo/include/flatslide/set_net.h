@@ -23,6 +23,7 @@ struct SetNetSpec {
   std::vector<int> encoder = {128, 128};  // hidden widths of enc (last = width of e)
   std::vector<int> head = {128};          // hidden widths of head
   bool tanh_output = false;               // outputs squashed to (-1, 1)
+  bool layer_norm = false;                // LayerNorm after each hidden Linear
 };
 
 class SetNet {

@@ -6,6 +6,8 @@
 // learner updates (fractions carry over). The first warmup_steps actions come from the
 // uniform random policy; then the agent acts with exploration decaying
 // linearly from explore_start to explore_end over explore_decay_steps.
+// With demo_episodes > 0 the scripted expert first fills the demo buffer and
+// every batch mixes it in (MixedSampler).
 // Writes JSON lines to <out_dir>/metrics.jsonl: "episode" (each episode),
 // "update" (every log_every updates: losses, Q statistics, updates/s) and
 // "eval" (greedy success on a fixed, seeded scene set). A progress line goes
@@ -36,6 +38,11 @@ struct TrainerConfig {
   int64_t eval_every_steps = 2000;   // 0: no periodic evaluation
   int eval_episodes = 20;            // scenes per evaluation (fixed seeds)
   int64_t log_every_updates = 200;
+  // Scripted-expert episodes recorded into the demo buffer B_d before
+  // training (Algorithm 1 line 4); batches then draw ReplayConfig::
+  // demo_fraction from it. 0: no demonstrations (the demo-state starts and
+  // the curriculum of Algorithm 1 are issue 5).
+  int demo_episodes = 0;
   std::string out_dir = "runs/latest";
   bool progress = true;              // the stderr progress line
 };

@@ -1,0 +1,130 @@
+// Learner speed of the paper's method with the default configuration, one
+// thread: updates per second (minibatch sampled from replay, observations
+// rendered, one TD3 update), samples per second, and the time to choose an
+// action among 9 objects (observation + policy + Q over all objects).
+//
+// Usage: learner_bench [--updates N] [--batch B] [--help]
+#include <time.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "flatslide/agent_policy.h"
+#include "flatslide/app_config.h"
+#include "flatslide/batch_builder.h"
+#include "flatslide/random_policy.h"
+#include "flatslide/recorder.h"
+#include "flatslide/replay_buffer.h"
+#include "flatslide/rollout.h"
+#include "flatslide/scenegen.h"
+#include "flatslide/trainer.h"
+
+namespace flatslide {
+namespace {
+
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// Random-policy transitions from scenes of 3, 6 and 9 objects.
+void fill(ReplayBuffer& buffer, const AppConfig& app, int episodes) {
+  SlideEnv env({app.sim, app.task, app.reward});
+  RandomPolicy random(app.seed);
+  EpisodeRecorder recorder(/*n_step=*/1, /*gamma=*/0.95);
+  for (int e = 0; e < episodes; ++e) {
+    const int n = 3 * (1 + e % 3);
+    const Scene scene = random_scene(app.table, app.sim.workspace, app.scenes, n, n / 3,
+                                     derive_seed(app.seed, e));
+    env.reset(scene);
+    recorder.begin(env, {static_cast<uint64_t>(e), 0, false});
+    random.begin_episode(env, e);
+    while (!env.done()) {
+      const SlideAction a = random.act(env);
+      recorder.observe(a, env.step(a));
+    }
+    for (Transition& t : recorder.transitions()) buffer.insert(std::move(t));
+    recorder.clear_output();
+  }
+}
+
+int run(int updates, int batch) {
+  const AppConfig app = load_app_config(default_app_config_path());
+  ReplayConfig rc;
+  rc.samples_per_insert = 0;
+  rc.min_size_to_sample = 1;
+  ReplayBuffer buffer(train_buffer_options(rc));
+  fill(buffer, app, 60);
+  ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
+  OursAgent agent(obs.object_dim(), OursConfig{}, app.sim.primitive);
+  BatchBuilder builder(obs, agent);
+  std::vector<Transition> sample;
+  AgentBatch b;
+  std::mt19937_64 rng(1);
+  double t_sample = 0, t_build = 0, t_update = 0;
+  for (int i = 0; i < updates + 3; ++i) {  // 3 warm-up updates, not timed
+    const double t0 = cpu_seconds();
+    buffer.sample(batch, sample);
+    const double t1 = cpu_seconds();
+    builder.build(sample, b);
+    const double t2 = cpu_seconds();
+    agent.update(b, rng);
+    const double t3 = cpu_seconds();
+    if (i < 3) continue;
+    t_sample += t1 - t0;
+    t_build += t2 - t1;
+    t_update += t3 - t2;
+  }
+  // Action choice among 9 objects.
+  SlideEnv env({app.sim, app.task, app.reward});
+  env.reset(random_scene(app.table, app.sim.workspace, app.scenes, 9, 3, 99));
+  AgentPolicy policy(agent, obs);
+  const int acts = 2000;
+  const double a0 = cpu_seconds();
+  for (int i = 0; i < acts; ++i) policy.act(env);
+  const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
+  const double per_update = (t_sample + t_build + t_update) / updates;
+  std::printf("batch %d, %d updates, object_dim %d, buffer %zu transitions\n", batch, updates,
+              obs.object_dim(), buffer.size());
+  std::printf("per update: sample %.2f ms, observations %.2f ms, TD3 update %.2f ms CPU\n",
+              1e3 * t_sample / updates, 1e3 * t_build / updates, 1e3 * t_update / updates);
+  std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
+  std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f}\n",
+              1.0 / per_update, batch / per_update, infer_us);
+  return 0;
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  int updates = 30;
+  int batch = flatslide::TrainerConfig{}.batch_size;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::printf("usage: learner_bench [--updates N] [--batch B]\n"
+                  "Learner updates/s, samples/s and the 9-object action time of the default\n"
+                  "configuration, one thread (CPU time); last line is JSON.\n");
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "learner_bench: %s needs a value\n", a.c_str());
+      return 2;
+    }
+    if (a == "--updates") updates = std::atoi(argv[++i]);
+    else if (a == "--batch") batch = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "learner_bench: unknown option %s (see --help)\n", a.c_str());
+      return 2;
+    }
+  }
+  try {
+    return flatslide::run(updates, batch);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "learner_bench: %s\n", e.what());
+    return 1;
+  }
+}
