@@ -18,6 +18,7 @@ void print_help() {
       "             [--seed S] [--batch B] [--updates-per-step U] [--warmup N]\n"
       "             [--eval-every N] [--eval-episodes N] [--n-step N] [--gamma G]\n"
       "             [--actor-lr LR] [--critic-lr LR] [--layer-norm 0|1] [--demos N]\n"
+      "             [--eval-suite deploy/suites/r3.yaml]\n"
       "             [--no-progress]\n"
       "\n"
       "Trains the paper's method (weight-sharing policy, twin Q, TD3) in one\n"
@@ -68,6 +69,7 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     else if (k == "--layer-norm") a.agent.actor.layer_norm = a.agent.critic.layer_norm = v == "1";
     else if (k == "--gamma") a.gamma = std::stod(v);
     else if (k == "--demos") t.demo_episodes = std::stoi(v);
+    else if (k == "--eval-suite") t.eval_suite = v;
     else {
       std::fprintf(stderr, "train: unknown option %s (see --help)\n", k.c_str());
       return false;

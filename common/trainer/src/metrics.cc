@@ -48,4 +48,14 @@ void MetricsWriter::eval(int64_t env_steps, int64_t updates, int objects, int ta
   std::fflush(file_);
 }
 
+void MetricsWriter::eval(int64_t env_steps, int64_t updates, const std::string& suite,
+                         int episodes, double success_rate, double mean_actions, int falls) {
+  std::fprintf(file_,
+               "{\"type\":\"eval\",\"env_steps\":%lld,\"updates\":%lld,\"suite\":\"%s\","
+               "\"episodes\":%d,\"success_rate\":%.4f,\"mean_actions\":%.3f,\"falls\":%d}\n",
+               (long long)env_steps, (long long)updates, suite.c_str(), episodes, success_rate,
+               mean_actions, falls);
+  std::fflush(file_);
+}
+
 }  // namespace flatslide

@@ -23,6 +23,9 @@ class MetricsWriter {
               size_t buffer_size);
   void eval(int64_t env_steps, int64_t updates, int objects, int targets, int episodes,
             double success_rate, double mean_actions, int falls);
+  // An evaluation on a suite file.
+  void eval(int64_t env_steps, int64_t updates, const std::string& suite, int episodes,
+            double success_rate, double mean_actions, int falls);
 
  private:
   std::FILE* file_ = nullptr;

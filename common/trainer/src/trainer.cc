@@ -17,6 +17,7 @@
 #include "flatslide/replay_buffer.h"
 #include "flatslide/rollout.h"
 #include "flatslide/scenegen.h"
+#include "flatslide/scene_file.h"
 #include "metrics.h"
 
 namespace flatslide {
@@ -206,7 +207,30 @@ EvalResult InProcessTrainer::run() {
   }
   s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
   s.progress(true);
+  if (!s.tc.eval_suite.empty()) return evaluate_suite(s.tc.eval_suite);
   return s.last_eval;
+}
+
+EvalResult InProcessTrainer::evaluate_suite(const std::string& path) {
+  Impl& s = *impl_;
+  const Suite suite = load_suite_file(path);
+  AgentPolicy greedy(s.agent, s.obs);
+  EvalResult r;
+  double actions = 0;
+  for (size_t i = 0; i < suite.scenes.size(); ++i) {
+    const EpisodeSummary e = run_episode(s.eval_env, greedy, suite.scenes[i], s.app.seed + i);
+    r.success_rate += e.success() ? 1 : 0;
+    r.falls += e.end == EpisodeEnd::kFell ? 1 : 0;
+    actions += e.actions;
+    ++r.episodes;
+  }
+  if (r.episodes > 0) {
+    r.success_rate /= r.episodes;
+    r.mean_actions = actions / r.episodes;
+  }
+  s.metrics.eval(s.env_steps, s.updates, suite.name, r.episodes, r.success_rate, r.mean_actions,
+                 r.falls);
+  return r;
 }
 
 EvalResult InProcessTrainer::evaluate(int episodes, int objects, int targets, uint64_t seed) {

@@ -43,6 +43,9 @@ struct TrainerConfig {
   // demo_fraction from it. 0: no demonstrations (the demo-state starts and
   // the curriculum of Algorithm 1 are issue 5).
   int demo_episodes = 0;
+  // A suite file (deploy/suites/r3.yaml, ...) the final evaluation also runs
+  // on, every scene of it; "" for none.
+  std::string eval_suite;
   std::string out_dir = "runs/latest";
   bool progress = true;              // the stderr progress line
 };
@@ -64,6 +67,8 @@ class InProcessTrainer {
   // Greedy evaluation on `episodes` scenes of `objects`/`targets` from
   // seeds derived from `seed` (the same scenes every call).
   EvalResult evaluate(int episodes, int objects, int targets, uint64_t seed);
+  // Greedy evaluation on every scene of a suite file.
+  EvalResult evaluate_suite(const std::string& path);
   OursAgent& agent();
 
  private:
