@@ -18,7 +18,8 @@ void print_help() {
       "             [--seed S] [--batch B] [--updates-per-step U] [--warmup N]\n"
       "             [--eval-every N] [--eval-episodes N] [--n-step N] [--gamma G]\n"
       "             [--actor-lr LR] [--critic-lr LR] [--layer-norm 0|1] [--demos N]\n"
-      "             [--eval-suite deploy/suites/r3.yaml]\n"
+      "             [--eval-suite deploy/suites/r3.yaml] [--checkpoint-every N]\n"
+      "             [--resume]\n"
       "             [--no-progress]\n"
       "\n"
       "Trains the paper's method (weight-sharing policy, twin Q, TD3) in one\n"
@@ -43,6 +44,10 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     if (k == "--help" || k == "-h") return help = true;
+    if (k == "--resume") {
+      t.resume = true;
+      continue;
+    }
     if (k == "--no-progress") {
       t.progress = false;
       continue;
@@ -70,6 +75,7 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     else if (k == "--gamma") a.gamma = std::stod(v);
     else if (k == "--demos") t.demo_episodes = std::stoi(v);
     else if (k == "--eval-suite") t.eval_suite = v;
+    else if (k == "--checkpoint-every") t.checkpoint_every_steps = std::stoll(v);
     else {
       std::fprintf(stderr, "train: unknown option %s (see --help)\n", k.c_str());
       return false;

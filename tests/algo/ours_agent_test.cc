@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "flatslide/masks.h"
@@ -152,6 +153,51 @@ TEST(OursAgentTest, ActorLearnsABanditWhoseBestActionFollowsAFeature) {
     error += std::abs(a.a_d - c) + std::abs(a.a_theta - c / 2);
   }
   EXPECT_LT(error / 4, 0.15);
+}
+
+}  // namespace
+}  // namespace flatslide
+
+namespace flatslide {
+namespace {
+
+std::vector<float> all_weights(OursAgent& a) {
+  std::vector<float> w;
+  for (SetNet* n : {&a.actor(), &a.critic(0), &a.critic(1)}) {
+    for (const auto& p : n->params()) w.insert(w.end(), p.data, p.data + p.size);
+  }
+  return w;
+}
+
+TEST(OursAgentTest, CheckpointRoundTripContinuesTrainingIdentically) {
+  const AgentBatch batch = synthetic_batch(16, 3);
+  const std::filesystem::path dir = ::testing::TempDir() + "/flatslide_agent_ckpt";
+  std::filesystem::remove_all(dir);
+  OursAgent original(kDim, OursConfig{}, PrimitiveConfig{});
+  std::mt19937_64 rng(4);
+  for (int i = 0; i < 5; ++i) original.update(batch, rng);
+  original.save(dir);
+  OursAgent restored(kDim, [] { OursConfig c; c.seed = 99; return c; }(), PrimitiveConfig{});
+  restored.load(dir);
+  EXPECT_EQ(restored.updates(), 5);
+  EXPECT_EQ(all_weights(restored), all_weights(original));
+  std::mt19937_64 rng_a(8), rng_b(8);
+  for (int i = 0; i < 3; ++i) {
+    original.update(batch, rng_a);
+    restored.update(batch, rng_b);
+  }
+  EXPECT_EQ(all_weights(restored), all_weights(original));
+}
+
+TEST(OursAgentTest, CheckpointOfAnotherArchitectureIsRefused) {
+  const std::filesystem::path dir = ::testing::TempDir() + "/flatslide_agent_ckpt_arch";
+  std::filesystem::remove_all(dir);
+  OursAgent small(kDim, OursConfig{}, PrimitiveConfig{});
+  small.save(dir);
+  OursConfig wide;
+  wide.critic.encoder = {64, 64};
+  OursAgent other(kDim, wide, PrimitiveConfig{});
+  EXPECT_THROW(other.load(dir), std::runtime_error);
 }
 
 }  // namespace

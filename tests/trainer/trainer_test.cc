@@ -45,11 +45,16 @@ TEST(InProcessTrainerTest, AShortRunTrainsAndWritesEveryKindOfMetric) {
   EXPECT_EQ(r.episodes, 2);
   EXPECT_GE(r.success_rate, 0.0);
   EXPECT_LE(r.success_rate, 1.0);
-  EXPECT_EQ(trainer.agent().updates(), 200 - 50 + 1);  // from the 50th transition on
+  // One update per env step from the 50th transition on; the run finishes
+  // its last episode (at most 14 steps past the budget).
+  const int64_t updates = trainer.agent().updates();
+  EXPECT_GE(updates, 200 - 50 + 1);
+  EXPECT_LE(updates, 200 - 50 + 1 + 14);
   const std::string metrics = dir + "/metrics.jsonl";
   EXPECT_GT(count_lines(metrics, "episode"), 0);
-  EXPECT_EQ(count_lines(metrics, "update"), 7);  // every 20 of 151 updates
-  EXPECT_EQ(count_lines(metrics, "eval"), 3);    // at 100, 200 and the final one
+  EXPECT_EQ(count_lines(metrics, "update"), updates / 20);
+  EXPECT_EQ(count_lines(metrics, "eval"), 3);  // after 100, after 200, and the final one
+  EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint/trainer.txt"));
 }
 
 TEST(InProcessTrainerTest, SameSeedGivesTheSameRun) {
@@ -64,6 +69,50 @@ TEST(InProcessTrainerTest, SameSeedGivesTheSameRun) {
   };
   const std::string base = ::testing::TempDir() + "/flatslide_trainer_seed_";
   EXPECT_EQ(weights_after_run(base + "a"), weights_after_run(base + "b"));
+}
+
+std::vector<float> actor_weights(InProcessTrainer& t) {
+  std::vector<float> w;
+  for (const auto& p : t.agent().actor().params()) w.insert(w.end(), p.data, p.data + p.size);
+  for (const auto& p : t.agent().critic(0).params()) w.insert(w.end(), p.data, p.data + p.size);
+  return w;
+}
+
+TEST(InProcessTrainerTest, ResumedRunEndsExactlyLikeAnUninterruptedOne) {
+  const std::string base = ::testing::TempDir() + "/flatslide_trainer_resume_";
+  std::filesystem::remove_all(base + "a");
+  std::filesystem::remove_all(base + "b");
+  AppConfig app;
+  TrainerConfig whole = short_run(base + "a");
+  whole.checkpoint_every_steps = 0;
+  InProcessTrainer uninterrupted(app, whole, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  uninterrupted.run();
+
+  TrainerConfig first = short_run(base + "b");
+  first.env_steps = 100;  // stops at the first episode end after 100 steps
+  {
+    InProcessTrainer part(app, first, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+    part.run();
+  }  // the process "dies" here; only the checkpoint survives
+  TrainerConfig rest = short_run(base + "b");
+  rest.resume = true;
+  InProcessTrainer resumed(app, rest, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  resumed.run();
+  EXPECT_EQ(resumed.agent().updates(), uninterrupted.agent().updates());
+  EXPECT_EQ(actor_weights(resumed), actor_weights(uninterrupted));
+}
+
+TEST(InProcessTrainerTest, ResumingWithoutACheckpointSaysSo) {
+  TrainerConfig t = short_run(::testing::TempDir() + "/flatslide_trainer_none");
+  std::filesystem::remove_all(t.out_dir);
+  t.resume = true;
+  InProcessTrainer trainer(AppConfig{}, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  try {
+    trainer.run();
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("trainer.txt"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

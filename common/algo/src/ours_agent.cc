@@ -1,6 +1,7 @@
 #include "flatslide/ours_agent.h"
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numbers>
 
@@ -34,9 +35,9 @@ OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveCo
       q2_(object_dim, kCriticActionDim, 1, config.critic),
       q1_target_(object_dim, kCriticActionDim, 1, config.critic),
       q2_target_(object_dim, kCriticActionDim, 1, config.critic),
-      actor_opt_(actor_.params(), {config.actor_lr}),
-      critic1_opt_(q1_.params(), {config.critic_lr}),
-      critic2_opt_(q2_.params(), {config.critic_lr}) {
+      actor_opt_(actor_, {config.actor_lr}),
+      critic1_opt_(q1_, {config.critic_lr}),
+      critic2_opt_(q2_, {config.critic_lr}) {
   actor_.init(config.seed);
   q1_.init(config.seed + 1);
   q2_.init(config.seed + 2);
@@ -134,7 +135,7 @@ double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
   const Eigen::Map<const nn::Mat<float>> target(y.data(), 1, b.size());
   double loss = 0;
   SetNet* nets[2] = {&q1_, &q2_};
-  nn::Adam<float>* opts[2] = {&critic1_opt_, &critic2_opt_};
+  SetNetAdam* opts[2] = {&critic1_opt_, &critic2_opt_};
   for (int i = 0; i < 2; ++i) {
     nets[i]->zero_grad();
     const auto q = nets[i]->forward(b.x, b.offsets, b.executed, extra_);
@@ -200,6 +201,33 @@ UpdateStats OursAgent::update(const AgentBatch& b, std::mt19937_64& rng) {
     q2_target_.soft_update_from(q2_, config_.tau);
   }
   return stats;
+}
+
+void OursAgent::save(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  save_set_net(dir, "actor", actor_, &actor_opt_);
+  save_set_net(dir, "critic1", q1_, &critic1_opt_);
+  save_set_net(dir, "critic2", q2_, &critic2_opt_);
+  save_set_net(dir, "actor_target", actor_target_);
+  save_set_net(dir, "critic1_target", q1_target_);
+  save_set_net(dir, "critic2_target", q2_target_);
+  std::ofstream(dir / "agent.txt") << "updates " << updates_ << "\n";
+}
+
+void OursAgent::load(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "agent.txt");
+  std::string key;
+  int64_t updates = -1;
+  if (!(in >> key >> updates) || key != "updates" || updates < 0) {
+    throw std::runtime_error((dir / "agent.txt").string() + ": expected 'updates N'");
+  }
+  load_set_net(dir, "actor", actor_, &actor_opt_);
+  load_set_net(dir, "critic1", q1_, &critic1_opt_);
+  load_set_net(dir, "critic2", q2_, &critic2_opt_);
+  load_set_net(dir, "actor_target", actor_target_);
+  load_set_net(dir, "critic1_target", q1_target_);
+  load_set_net(dir, "critic2_target", q2_target_);
+  updates_ = updates;
 }
 
 }  // namespace flatslide

@@ -4,6 +4,7 @@
 
 #include "flatslide/nn/layers.h"
 #include "flatslide/nn/optim.h"
+#include "flatslide/nn/serialize.h"
 
 namespace flatslide {
 
@@ -124,6 +125,18 @@ std::string SetNet::describe() const {
 void SetNet::soft_update_from(const SetNet& source, double tau) {
   nn::soft_update(enc_, source.enc_, tau);
   nn::soft_update(head_, source.head_, tau);
+}
+
+void save_set_net(const std::filesystem::path& dir, const std::string& name, SetNet& net,
+                  SetNetAdam* opt) {
+  nn::save_weights(dir / (name + ".enc.bin"), net.encoder(), opt ? &opt->encoder() : nullptr);
+  nn::save_weights(dir / (name + ".head.bin"), net.head(), opt ? &opt->head() : nullptr);
+}
+
+void load_set_net(const std::filesystem::path& dir, const std::string& name, SetNet& net,
+                  SetNetAdam* opt) {
+  nn::load_weights(dir / (name + ".enc.bin"), net.encoder(), opt ? &opt->encoder() : nullptr);
+  nn::load_weights(dir / (name + ".head.bin"), net.head(), opt ? &opt->head() : nullptr);
 }
 
 }  // namespace flatslide

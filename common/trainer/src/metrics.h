@@ -12,7 +12,8 @@ class MetricsWriter {
  public:
   // Creates the directory and truncates the file. Throws std::runtime_error
   // naming the path when it cannot be opened.
-  explicit MetricsWriter(const std::string& path);
+  // `append`: continue a resumed run's file.
+  MetricsWriter(const std::string& path, bool append);
   ~MetricsWriter();
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;

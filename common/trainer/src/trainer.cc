@@ -34,6 +34,14 @@ ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
   return r;
 }
 
+std::filesystem::path checkpoint_path(const std::string& out_dir) {
+  const std::filesystem::path dir = std::filesystem::path(out_dir) / "checkpoint";
+  if (!std::filesystem::exists(dir) && std::filesystem::exists(dir.string() + ".old")) {
+    return dir.string() + ".old";  // a crash between the two renames
+  }
+  return dir;
+}
+
 Exploration lerp(const Exploration& a, const Exploration& b, double f) {
   f = std::clamp(f, 0.0, 1.0);
   return {a.epsilon + f * (b.epsilon - a.epsilon), a.delta + f * (b.delta - a.delta)};
@@ -76,13 +84,16 @@ struct InProcessTrainer::Impl {
         sampler(buffer, demo, t.demo_episodes > 0 ? rc.demo_fraction : 0.0),
         recorder(rc.n_step, rc.gamma), recorder_n_step(rc.n_step), recorder_gamma(rc.gamma),
         builder(obs, agent), random_policy(a.seed),
-        policy(agent, obs), update_rng(a.seed + 7), metrics(t.out_dir + "/metrics.jsonl") {}
+        policy(agent, obs), update_rng(a.seed + 7),
+        metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume) {}
 
   Scene training_scene(uint64_t episode) const {
     return random_scene(app.table, app.sim.workspace, app.scenes, tc.objects, tc.targets,
                         derive_seed(app.seed, episode));
   }
   void record_demonstrations();
+  void save(const std::filesystem::path& dir);
+  void load(const std::filesystem::path& dir);
   void run_episode_step();
   void learn();
   void log_episode();
@@ -187,24 +198,35 @@ OursAgent& InProcessTrainer::agent() { return impl_->agent; }
 
 EvalResult InProcessTrainer::run() {
   Impl& s = *impl_;
-  int64_t next_eval = s.tc.eval_every_steps;
-  s.record_demonstrations();
+  if (s.tc.resume) {
+    s.load(checkpoint_path(s.tc.out_dir));
+  } else {
+    s.record_demonstrations();
+  }
+  int64_t next_eval = (s.env_steps / std::max<int64_t>(1, s.tc.eval_every_steps) + 1) *
+                      s.tc.eval_every_steps;
+  int64_t next_checkpoint = s.env_steps + s.tc.checkpoint_every_steps;
   while (s.env_steps < s.tc.env_steps) {
     s.env.reset(s.training_scene(s.episodes));
     s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, false});
     s.policy.begin_episode(s.env, derive_seed(s.app.seed + 1, s.episodes));
-    while (!s.env.done() && s.env_steps < s.tc.env_steps) {
+    // The last episode is completed: every checkpoint is at an episode end.
+    while (!s.env.done()) {
       s.run_episode_step();
       s.progress(false);
     }
-    if (!s.env.done()) s.recorder.finish();  // cut by the budget
     ++s.episodes;
     s.log_episode();
     if (s.tc.eval_every_steps > 0 && s.env_steps >= next_eval) {
       s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
       next_eval += s.tc.eval_every_steps;
     }
+    if (s.tc.checkpoint_every_steps > 0 && s.env_steps >= next_checkpoint) {
+      save_checkpoint();
+      next_checkpoint += s.tc.checkpoint_every_steps;
+    }
   }
+  save_checkpoint();
   s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
   s.progress(true);
   if (!s.tc.eval_suite.empty()) return evaluate_suite(s.tc.eval_suite);
@@ -254,6 +276,63 @@ EvalResult InProcessTrainer::evaluate(int episodes, int objects, int targets, ui
   s.metrics.eval(s.env_steps, s.updates, objects, targets, r.episodes, r.success_rate,
                  r.mean_actions, r.falls);
   return r;
+}
+
+void InProcessTrainer::Impl::save(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  agent.save(dir / "agent");
+  {
+    std::ofstream train_out(dir / "train.replay", std::ios::binary);
+    buffer.save(train_out);
+    std::ofstream demo_out(dir / "demo.replay", std::ios::binary);
+    demo.save(demo_out);
+  }
+  std::ofstream out(dir / "trainer.txt");
+  out.precision(17);
+  out << "version 1\n"
+      << "env_steps " << env_steps << "\nepisodes " << episodes << "\nupdates " << updates
+      << "\nupdates_due " << updates_due << "\ncarry " << sampler.carry()
+      << "\nrejected " << rejected_transitions << "\nupdate_rng " << update_rng << "\n";
+  if (!out) throw std::runtime_error("cannot write " + (dir / "trainer.txt").string());
+}
+
+void InProcessTrainer::Impl::load(const std::filesystem::path& dir) {
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error((dir / "trainer.txt").string() + ": " + what);
+  };
+  std::ifstream in(dir / "trainer.txt");
+  if (!in) fail("cannot read (no checkpoint to resume from?)");
+  std::string key;
+  int version = 0;
+  double carry = 0;
+  if (!(in >> key >> version) || key != "version" || version != 1) fail("expected 'version 1'");
+  auto read = [&](const char* name, auto& value) {
+    if (!(in >> key >> value) || key != name) fail(std::string("expected '") + name + " ...'");
+  };
+  read("env_steps", env_steps);
+  read("episodes", episodes);
+  read("updates", updates);
+  read("updates_due", updates_due);
+  read("carry", carry);
+  read("rejected", rejected_transitions);
+  read("update_rng", update_rng);
+  agent.load(dir / "agent");
+  std::ifstream train_in(dir / "train.replay", std::ios::binary);
+  buffer.load(train_in);
+  std::ifstream demo_in(dir / "demo.replay", std::ios::binary);
+  demo.load(demo_in);
+  sampler.set_carry(carry);
+}
+
+void InProcessTrainer::save_checkpoint() {
+  const std::filesystem::path dir = std::filesystem::path(impl_->tc.out_dir) / "checkpoint";
+  const std::filesystem::path tmp = dir.string() + ".tmp", old = dir.string() + ".old";
+  std::filesystem::remove_all(tmp);
+  impl_->save(tmp);
+  std::filesystem::remove_all(old);
+  if (std::filesystem::exists(dir)) std::filesystem::rename(dir, old);
+  std::filesystem::rename(tmp, dir);
+  std::filesystem::remove_all(old);
 }
 
 }  // namespace flatslide

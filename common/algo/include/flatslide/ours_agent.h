@@ -97,6 +97,13 @@ class OursAgent {
   void encode(double distance, double angle, float& a_d, float& a_theta) const;
 
   int64_t updates() const { return updates_; }
+
+  // Checkpoint: every network (online and target) and optimizer state into
+  // `dir` (created), plus the update count. load() throws nn::WeightsError
+  // or std::runtime_error naming the file when anything does not match;
+  // a failed load may leave some networks loaded (load into a fresh agent).
+  void save(const std::filesystem::path& dir);
+  void load(const std::filesystem::path& dir);
   SetNet& actor() { return actor_; }
   SetNet& critic(int i) { return i == 0 ? q1_ : q2_; }
 
@@ -112,7 +119,7 @@ class OursAgent {
   PrimitiveConfig bounds_;
   int object_dim_;
   SetNet actor_, actor_target_, q1_, q2_, q1_target_, q2_target_;
-  nn::Adam<float> actor_opt_, critic1_opt_, critic2_opt_;
+  SetNetAdam actor_opt_, critic1_opt_, critic2_opt_;
   int64_t updates_ = 0;
   // Scratch reused across calls.
   nn::Mat<float> extra_, grad_, empty_;

@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
+#include "flatslide/nn/optim.h"
 #include "flatslide/nn/sequential.h"
 
 namespace flatslide {
@@ -59,5 +62,31 @@ class SetNet {
   Mat context_, head_in_, d_enc_, d_context_;
   nn::Buffer<float> d_extra_;
 };
+
+// Adam over a SetNet: one Adam per part (encoder, head). Adam is elementwise
+// with one shared step count, so this equals one Adam over every tensor; per
+// part, each part saves in the nn weights format with its own state.
+class SetNetAdam {
+ public:
+  SetNetAdam(SetNet& net, const nn::AdamConfig& config)
+      : enc_(net.encoder().params(), config), head_(net.head().params(), config) {}
+  void step() {
+    enc_.step();
+    head_.step();
+  }
+  nn::Adam<float>& encoder() { return enc_; }
+  nn::Adam<float>& head() { return head_; }
+
+ private:
+  nn::Adam<float> enc_, head_;
+};
+
+// Writes <dir>/<name>.enc.bin and <name>.head.bin (nn/serialize.h format,
+// with the optimizer state when `opt` is given); each file atomically.
+void save_set_net(const std::filesystem::path& dir, const std::string& name, SetNet& net,
+                  SetNetAdam* opt = nullptr);
+// Loads them; throws nn::WeightsError naming the file and the problem.
+void load_set_net(const std::filesystem::path& dir, const std::string& name, SetNet& net,
+                  SetNetAdam* opt = nullptr);
 
 }  // namespace flatslide

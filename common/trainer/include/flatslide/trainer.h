@@ -26,7 +26,7 @@
 namespace flatslide {
 
 struct TrainerConfig {
-  int64_t env_steps = 20000;         // total environment steps (actions)
+  int64_t env_steps = 20000;         // environment steps (actions); the last episode is finished
   int objects = 3;                   // objects per training scene
   int targets = 1;                   // of which targets
   int64_t warmup_steps = 500;        // random actions before learning starts
@@ -46,6 +46,15 @@ struct TrainerConfig {
   // A suite file (deploy/suites/r3.yaml, ...) the final evaluation also runs
   // on, every scene of it; "" for none.
   std::string eval_suite;
+  // Checkpoint into <out_dir>/checkpoint every this many env steps (at the
+  // next episode end) and at the end; 0: only at the end. A checkpoint holds
+  // the agent (networks, targets, optimizers), both replay buffers (contents,
+  // counters, sampling RNGs), the batch mix carry, the trainer's counters and
+  // RNG: a resumed run continues exactly as the uninterrupted one would.
+  // Written to checkpoint.tmp, then swapped in (checkpoint.old is kept until
+  // the swap is done, and used when checkpoint is missing).
+  int64_t checkpoint_every_steps = 5000;
+  bool resume = false;               // continue from <out_dir>/checkpoint
   std::string out_dir = "runs/latest";
   bool progress = true;              // the stderr progress line
 };
@@ -70,6 +79,8 @@ class InProcessTrainer {
   // Greedy evaluation on every scene of a suite file.
   EvalResult evaluate_suite(const std::string& path);
   OursAgent& agent();
+  // Writes a checkpoint now (see TrainerConfig::checkpoint_every_steps).
+  void save_checkpoint();
 
  private:
   struct Impl;
