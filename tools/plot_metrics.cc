@@ -67,7 +67,7 @@ Series read_series(const std::string& path) {
 }
 
 void draw(const Series& s, const std::string& title, const std::string& out) {
-  const int w = 900, h = 520, left = 70, right = 20, top = 50, bottom = 60;
+  const int w = 900, h = 520, left = 70, right = 45, top = 50, bottom = 60;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   auto px = [&](cv::Point2d p) {
     return cv::Point(left + int((w - left - right) * p.x / s.max_steps),
