@@ -4,12 +4,11 @@
 // action among 9 objects (observation + policy + Q over all objects).
 //
 // Usage: learner_bench [--updates N] [--batch B] [--help]
-#include <time.h>
-
 #include <cstdio>
 #include <cstring>
 #include <string>
 
+#include "cpu_time.h"
 #include "flatslide/agent_policy.h"
 #include "flatslide/app_config.h"
 #include "flatslide/batch_builder.h"
@@ -22,12 +21,6 @@
 
 namespace flatslide {
 namespace {
-
-double cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 // Random-policy transitions from scenes of 3, 6 and 9 objects.
 void fill(ReplayBuffer& buffer, const AppConfig& app, int episodes) {

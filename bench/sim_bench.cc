@@ -8,8 +8,6 @@
 // objects fell are reported.
 //
 // Usage: sim_bench [--scenes N] [--primitives M] [--seed S]
-#include <time.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,18 +15,13 @@
 #include <random>
 #include <string>
 
+#include "cpu_time.h"
 #include "flatslide/app_config.h"
 #include "flatslide/scenegen.h"
 #include "flatslide/simulator.h"
 
 namespace flatslide {
 namespace {
-
-double cpu_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 struct Options {
   int scenes = 6;

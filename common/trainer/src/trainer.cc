@@ -92,6 +92,7 @@ struct InProcessTrainer::Impl {
                         derive_seed(app.seed, episode));
   }
   void record_demonstrations();
+  EvalResult greedy_episodes(const std::vector<Scene>& scenes, uint64_t seed);
   void save(const std::filesystem::path& dir);
   void load(const std::filesystem::path& dir);
   void run_episode_step();
@@ -233,14 +234,13 @@ EvalResult InProcessTrainer::run() {
   return s.last_eval;
 }
 
-EvalResult InProcessTrainer::evaluate_suite(const std::string& path) {
-  Impl& s = *impl_;
-  const Suite suite = load_suite_file(path);
-  AgentPolicy greedy(s.agent, s.obs);
+EvalResult InProcessTrainer::Impl::greedy_episodes(const std::vector<Scene>& scenes,
+                                                  uint64_t seed) {
+  AgentPolicy greedy(agent, obs);
   EvalResult r;
   double actions = 0;
-  for (size_t i = 0; i < suite.scenes.size(); ++i) {
-    const EpisodeSummary e = run_episode(s.eval_env, greedy, suite.scenes[i], s.app.seed + i);
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const EpisodeSummary e = run_episode(eval_env, greedy, scenes[i], seed + i);
     r.success_rate += e.success() ? 1 : 0;
     r.falls += e.end == EpisodeEnd::kFell ? 1 : 0;
     actions += e.actions;
@@ -250,6 +250,13 @@ EvalResult InProcessTrainer::evaluate_suite(const std::string& path) {
     r.success_rate /= r.episodes;
     r.mean_actions = actions / r.episodes;
   }
+  return r;
+}
+
+EvalResult InProcessTrainer::evaluate_suite(const std::string& path) {
+  Impl& s = *impl_;
+  const Suite suite = load_suite_file(path);
+  const EvalResult r = s.greedy_episodes(suite.scenes, s.app.seed);
   s.metrics.eval(s.env_steps, s.updates, suite.name, r.episodes, r.success_rate, r.mean_actions,
                  r.falls);
   return r;
@@ -257,22 +264,12 @@ EvalResult InProcessTrainer::evaluate_suite(const std::string& path) {
 
 EvalResult InProcessTrainer::evaluate(int episodes, int objects, int targets, uint64_t seed) {
   Impl& s = *impl_;
-  AgentPolicy greedy(s.agent, s.obs);
-  EvalResult r;
-  double actions = 0;
+  std::vector<Scene> scenes;
   for (int i = 0; i < episodes; ++i) {
-    const Scene scene = random_scene(s.app.table, s.app.sim.workspace, s.app.scenes, objects,
-                                     targets, derive_seed(seed ^ kEvalSeedSalt, i));
-    const EpisodeSummary e = run_episode(s.eval_env, greedy, scene, seed + i);
-    r.success_rate += e.success() ? 1 : 0;
-    r.falls += e.end == EpisodeEnd::kFell ? 1 : 0;
-    actions += e.actions;
-    ++r.episodes;
+    scenes.push_back(random_scene(s.app.table, s.app.sim.workspace, s.app.scenes, objects,
+                                  targets, derive_seed(seed ^ kEvalSeedSalt, i)));
   }
-  if (r.episodes > 0) {
-    r.success_rate /= r.episodes;
-    r.mean_actions = actions / r.episodes;
-  }
+  const EvalResult r = s.greedy_episodes(scenes, seed);
   s.metrics.eval(s.env_steps, s.updates, objects, targets, r.episodes, r.success_rate,
                  r.mean_actions, r.falls);
   return r;
