@@ -31,3 +31,10 @@ endif()
 add_executable(plot_metrics plot_metrics.cc)
 target_link_libraries(plot_metrics PRIVATE opencv_imgproc opencv_imgcodecs flatslide_warnings)
 flatslide_help_test(plot_metrics)
+
+# evaluate: a trained agent (checkpoint) or the expert on the suites.
+if(TARGET flatslide_algo)
+  add_executable(evaluate evaluate.cc)
+  target_link_libraries(evaluate PRIVATE flatslide_algo flatslide_config flatslide_warnings)
+  flatslide_help_test(evaluate)
+endif()
