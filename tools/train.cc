@@ -1,55 +1,45 @@
 // train: the in-process trainer (environment, replay and learner in one
 // process) for the paper's method. See --help.
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "flatslide/app_config.h"
-#include "flatslide/trainer.h"
+#include "flatslide/train_settings.h"
 
 namespace flatslide {
 namespace {
 
 void print_help() {
   std::puts(
-      "usage: train [--config FILE] [--steps N] [--objects N] [--targets T] [--out DIR]\n"
-      "             [--seed S] [--batch B] [--updates-per-step U] [--warmup N]\n"
-      "             [--eval-every N] [--eval-episodes N] [--n-step N] [--gamma G]\n"
-      "             [--actor-lr LR] [--critic-lr LR] [--layer-norm 0|1] [--demos N]\n"
-      "             [--eval-suite deploy/suites/r3.yaml] [--checkpoint-every N]\n"
-      "             [--resume]\n"
-      "             [--no-progress]\n"
+      "usage: train [--config FILE] [--train-config FILE] [flags...] [--resume] [--help]\n"
       "\n"
-      "Trains the paper's method (weight-sharing policy, twin Q, TD3) in one\n"
-      "process on random scenes of N objects, T of them targets, for N env steps.\n"
-      "Writes DIR/metrics.jsonl (episode, update and eval lines) and\n"
-      "DIR/config.yaml (the config used). Default config deploy/config/default.yaml,\n"
-      "default DIR runs/latest. Prints the final evaluation as a JSON line.");
+      "Trains the paper's method (weight-sharing policy, twin Q, TD3) in one process.\n"
+      "--config: the world (default deploy/config/default.yaml); --train-config: the\n"
+      "learner (default deploy/config/train.yaml). Flags override the file:\n"
+      "  --steps N --objects N --targets T --out DIR --batch B --updates-per-step U\n"
+      "  --warmup N --eval-every N --eval-episodes N --demos N --eval-suite FILE\n"
+      "  --checkpoint-every N --n-step N --gamma G --actor-lr LR --critic-lr LR\n"
+      "  --layer-norm 0|1 --seed S --no-progress\n"
+      "Writes DIR/metrics.jsonl (episode, update, eval lines), DIR/config.yaml and\n"
+      "DIR/train.yaml (what was used) and DIR/checkpoint/. --resume continues from\n"
+      "DIR/checkpoint. Prints the final evaluation as a JSON line.");
 }
 
 struct Args {
-  std::string config;
-  uint64_t seed = 0;
-  bool seed_set = false;
-  int n_step = 1;
-  double gamma = 0.95;
-  OursConfig agent;
-  TrainerConfig trainer;
+  std::string config, train_config;
+  std::vector<std::pair<std::string, std::string>> overrides;  // flag, value
+  bool resume = false, no_progress = false;
 };
 
 bool parse(int argc, char** argv, Args& a, bool& help) {
-  TrainerConfig& t = a.trainer;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     if (k == "--help" || k == "-h") return help = true;
-    if (k == "--resume") {
-      t.resume = true;
-      continue;
-    }
-    if (k == "--no-progress") {
-      t.progress = false;
+    if (k == "--resume" || k == "--no-progress") {
+      (k == "--resume" ? a.resume : a.no_progress) = true;
       continue;
     }
     if (i + 1 >= argc) {
@@ -58,42 +48,52 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     }
     const std::string v = argv[++i];
     if (k == "--config") a.config = v;
-    else if (k == "--steps") t.env_steps = std::stoll(v);
-    else if (k == "--objects") t.objects = std::stoi(v);
-    else if (k == "--targets") t.targets = std::stoi(v);
-    else if (k == "--out") t.out_dir = v;
-    else if (k == "--seed") a.seed = std::stoull(v), a.seed_set = true;
-    else if (k == "--batch") t.batch_size = std::stoi(v);
-    else if (k == "--updates-per-step") t.updates_per_step = std::stod(v);
-    else if (k == "--warmup") t.warmup_steps = std::stoll(v);
-    else if (k == "--eval-every") t.eval_every_steps = std::stoll(v);
-    else if (k == "--eval-episodes") t.eval_episodes = std::stoi(v);
-    else if (k == "--n-step") a.n_step = std::stoi(v);
-    else if (k == "--actor-lr") a.agent.actor_lr = std::stod(v);
-    else if (k == "--critic-lr") a.agent.critic_lr = std::stod(v);
-    else if (k == "--layer-norm") a.agent.actor.layer_norm = a.agent.critic.layer_norm = v == "1";
-    else if (k == "--gamma") a.gamma = std::stod(v);
-    else if (k == "--demos") t.demo_episodes = std::stoi(v);
-    else if (k == "--eval-suite") t.eval_suite = v;
-    else if (k == "--checkpoint-every") t.checkpoint_every_steps = std::stoll(v);
-    else {
-      std::fprintf(stderr, "train: unknown option %s (see --help)\n", k.c_str());
-      return false;
-    }
+    else if (k == "--train-config") a.train_config = v;
+    else a.overrides.push_back({k, v});
   }
+  return true;
+}
+
+// Applies one flag; false when the flag is unknown.
+bool apply(const std::string& k, const std::string& v, AppConfig& app, TrainSettings& s) {
+  TrainerConfig& t = s.trainer;
+  if (k == "--steps") t.env_steps = std::stoll(v);
+  else if (k == "--objects") t.objects = std::stoi(v);
+  else if (k == "--targets") t.targets = std::stoi(v);
+  else if (k == "--out") t.out_dir = v;
+  else if (k == "--batch") t.batch_size = std::stoi(v);
+  else if (k == "--updates-per-step") t.updates_per_step = std::stod(v);
+  else if (k == "--warmup") t.warmup_steps = std::stoll(v);
+  else if (k == "--eval-every") t.eval_every_steps = std::stoll(v);
+  else if (k == "--eval-episodes") t.eval_episodes = std::stoi(v);
+  else if (k == "--demos") t.demo_episodes = std::stoi(v);
+  else if (k == "--eval-suite") t.eval_suite = v;
+  else if (k == "--checkpoint-every") t.checkpoint_every_steps = std::stoll(v);
+  else if (k == "--n-step") s.replay.n_step = std::stoi(v);
+  else if (k == "--gamma") s.replay.gamma = std::stod(v);
+  else if (k == "--actor-lr") s.agent.actor_lr = std::stod(v);
+  else if (k == "--critic-lr") s.agent.critic_lr = std::stod(v);
+  else if (k == "--layer-norm") s.agent.actor.layer_norm = s.agent.critic.layer_norm = v == "1";
+  else if (k == "--seed") app.seed = s.agent.seed = std::stoull(v);
+  else return false;
   return true;
 }
 
 int run(const Args& a) {
   AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
-  if (a.seed_set) app.seed = a.seed;
-  OursConfig agent = a.agent;
-  agent.seed = app.seed;
-  ReplayConfig replay;
-  replay.n_step = a.n_step;
-  replay.gamma = a.gamma;
-  InProcessTrainer trainer(app, a.trainer, agent, ObservationConfig{}, replay);
-  std::ofstream(a.trainer.out_dir + "/config.yaml") << dump_app_config(app);
+  TrainSettings s = load_train_settings(a.train_config.empty() ? default_train_settings_path()
+                                                               : a.train_config);
+  for (const auto& [k, v] : a.overrides) {
+    if (!apply(k, v, app, s)) {
+      std::fprintf(stderr, "train: unknown option %s (see --help)\n", k.c_str());
+      return 2;
+    }
+  }
+  s.trainer.resume = a.resume;
+  if (a.no_progress) s.trainer.progress = false;
+  InProcessTrainer trainer(app, s.trainer, s.agent, s.observation, s.replay);
+  std::ofstream(s.trainer.out_dir + "/config.yaml") << dump_app_config(app);
+  std::ofstream(s.trainer.out_dir + "/train.yaml") << dump_train_settings(s);
   const EvalResult r = trainer.run();
   std::printf("{\"eval_episodes\": %d, \"success_rate\": %.4f, \"mean_actions\": %.3f, "
               "\"falls\": %d}\n",

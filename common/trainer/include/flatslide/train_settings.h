@@ -1,0 +1,31 @@
+// The learning side of a run, read from YAML (deploy/config/train.yaml by
+// default; the world - physics, task, reward, scenes - stays in
+// deploy/config/default.yaml). Sections: trainer, agent, replay,
+// observation; every key optional (absent keys keep the defaults of
+// TrainerConfig, OursConfig, ReplayConfig, ObservationConfig). Errors are
+// ConfigError naming file, line, key and the allowed range, like the app
+// config's. Reference: docs/learning.md.
+#pragma once
+
+#include <string>
+
+#include "flatslide/trainer.h"
+
+namespace flatslide {
+
+struct TrainSettings {
+  TrainerConfig trainer;
+  OursConfig agent;
+  ReplayConfig replay;
+  ObservationConfig observation;
+};
+
+inline constexpr const char* kDefaultTrainSettingsPath = "deploy/config/train.yaml";
+std::string default_train_settings_path();  // repository_root() + the path above
+
+TrainSettings load_train_settings(const std::string& path);
+TrainSettings parse_train_settings(const std::string& yaml_text, const std::string& name);
+// Every key, as YAML that parse_train_settings reads back to the same values.
+std::string dump_train_settings(const TrainSettings& settings);
+
+}  // namespace flatslide

@@ -1,0 +1,187 @@
+#include "flatslide/train_settings.h"
+
+#include <sstream>
+
+#include "flatslide/app_config.h"
+#include "flatslide/yaml_fields.h"
+
+namespace flatslide {
+
+namespace {
+
+void read_int64(MapReader& r, std::string_view key, int64_t& field, int64_t lo, int64_t hi) {
+  if (auto n = r.get(key)) field = read_int(*n, lo, hi);
+}
+
+void read_size(MapReader& r, std::string_view key, std::size_t& field, int64_t lo, int64_t hi) {
+  if (auto n = r.get(key)) field = static_cast<std::size_t>(read_int(*n, lo, hi));
+}
+
+void read_exploration(MapReader& r, std::string_view key, Exploration& e) {
+  auto n = r.get(key);
+  if (!n) return;
+  MapReader m(*n);
+  m.read("epsilon", e.epsilon, closed(0, 1));
+  m.read("delta", e.delta, closed(0, 2));
+  m.finish();
+}
+
+void read_widths(MapReader& r, std::string_view key, std::vector<int>& widths) {
+  auto n = r.get(key);
+  if (!n) return;
+  widths.clear();
+  for_each_element(*n, [&](const YamlNode& e) { widths.push_back(int(read_int(e, 1, 4096))); });
+  if (widths.empty()) n->fail("at least one width is required");
+}
+
+void read_trainer(const YamlNode& node, TrainerConfig& t) {
+  MapReader r(node);
+  read_int64(r, "env_steps", t.env_steps, 1, int64_t{1} << 40);
+  r.read("objects", t.objects, 1, 32);
+  r.read("targets", t.targets, 1, 32);
+  read_int64(r, "warmup_steps", t.warmup_steps, 1, int64_t{1} << 40);
+  r.read("batch_size", t.batch_size, 1, 65536);
+  r.read("updates_per_step", t.updates_per_step, closed(0, 100));
+  read_exploration(r, "explore_start", t.explore_start);
+  read_exploration(r, "explore_end", t.explore_end);
+  read_int64(r, "explore_decay_steps", t.explore_decay_steps, 1, int64_t{1} << 40);
+  read_int64(r, "eval_every_steps", t.eval_every_steps, 0, int64_t{1} << 40);
+  r.read("eval_episodes", t.eval_episodes, 0, 100000);
+  read_int64(r, "log_every_updates", t.log_every_updates, 0, int64_t{1} << 40);
+  r.read("out_dir", t.out_dir);
+  r.read("progress", t.progress);
+  r.read("demo_episodes", t.demo_episodes, 0, 1000000);
+  r.read("eval_suite", t.eval_suite);
+  read_int64(r, "checkpoint_every_steps", t.checkpoint_every_steps, 0, int64_t{1} << 40);
+  r.finish();
+  if (t.targets > t.objects) {
+    YamlNode at = find_path(node, "targets");
+    at.key = node.child_key("targets");
+    at.fail("more targets (" + std::to_string(t.targets) + ") than objects (" +
+            std::to_string(t.objects) + ")");
+  }
+}
+
+void read_agent(const YamlNode& node, OursConfig& a) {
+  MapReader r(node);
+  read_widths(r, "actor_encoder", a.actor.encoder);
+  read_widths(r, "actor_head", a.actor.head);
+  read_widths(r, "critic_encoder", a.critic.encoder);
+  read_widths(r, "critic_head", a.critic.head);
+  bool layer_norm = a.actor.layer_norm;
+  r.read("layer_norm", layer_norm);
+  a.actor.layer_norm = a.critic.layer_norm = layer_norm;
+  r.read("preact_penalty", a.preact_penalty, closed(0, 10));
+  r.read("actor_lr", a.actor_lr, open_closed(0, 1));
+  r.read("critic_lr", a.critic_lr, open_closed(0, 1));
+  r.read("tau", a.tau, closed(0, 1));
+  r.read("policy_delay", a.policy_delay, 1, 1000);
+  r.read("target_noise", a.target_noise, closed(0, 2));
+  r.read("target_noise_clip", a.target_noise_clip, closed(0, 2));
+  r.read("grad_clip", a.grad_clip, open_closed(0, 1e9));
+  r.read("seed", a.seed);
+  r.finish();
+}
+
+void read_replay(const YamlNode& node, ReplayConfig& c) {
+  MapReader r(node);
+  read_size(r, "capacity_transitions", c.capacity_transitions, 1, int64_t{1} << 32);
+  read_size(r, "capacity_bytes", c.capacity_bytes, 1 << 20, int64_t{1} << 40);
+  r.read("demo_fraction", c.demo_fraction, closed(0, 1));
+  r.read("n_step", c.n_step, 1, 100);
+  r.read("gamma", c.gamma, closed(0, 1));
+  r.finish();
+}
+
+void read_observation(const YamlNode& node, ObservationConfig& o) {
+  MapReader r(node);
+  r.read("ego_size", o.ego_size, 0, 128);
+  r.read("ego_window", o.ego_window, open_closed(0, 2));
+  if (auto n = r.get("ego_channels")) {
+    o.ego_channels.clear();
+    for_each_element(*n, [&](const YamlNode& e) { o.ego_channels.push_back(read_bool(e)); });
+    if (o.ego_channels.size() != 5) {
+      n->fail("needs 5 flags: self, others, targets, table, outside");
+    }
+  }
+  r.finish();
+}
+
+template <class T>
+void section(MapReader& r, std::string_view key, void (*read)(const YamlNode&, T&), T& out) {
+  if (auto n = r.get(key)) read(*n, out);
+}
+
+std::string widths(const std::vector<int>& w) {
+  std::string s = "[";
+  for (size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + std::to_string(w[i]);
+  return s + "]";
+}
+
+std::string flags(const std::vector<bool>& f) {
+  std::string s = "[";
+  for (size_t i = 0; i < f.size(); ++i) s += std::string(i ? ", " : "") + (f[i] ? "true" : "false");
+  return s + "]";
+}
+
+}  // namespace
+
+std::string default_train_settings_path() {
+  return repository_root() + "/" + kDefaultTrainSettingsPath;
+}
+
+TrainSettings parse_train_settings(const std::string& yaml_text, const std::string& name) {
+  const YamlNode root = parse_yaml(yaml_text, name);
+  TrainSettings s;
+  if (!root.node || root.node.IsNull()) return s;
+  MapReader r(root);
+  section(r, "trainer", read_trainer, s.trainer);
+  section(r, "agent", read_agent, s.agent);
+  section(r, "replay", read_replay, s.replay);
+  section(r, "observation", read_observation, s.observation);
+  r.finish();
+  return s;
+}
+
+TrainSettings load_train_settings(const std::string& path) {
+  return parse_train_settings(read_text_file(path), path);
+}
+
+std::string dump_train_settings(const TrainSettings& s) {
+  std::ostringstream o;
+  const TrainerConfig& t = s.trainer;
+  const OursConfig& a = s.agent;
+  const ReplayConfig& r = s.replay;
+  const auto d = [](double v) { return format_double(v); };
+  o << "trainer:\n  env_steps: " << t.env_steps << "\n  objects: " << t.objects
+    << "\n  targets: " << t.targets << "\n  warmup_steps: " << t.warmup_steps
+    << "\n  batch_size: " << t.batch_size << "\n  updates_per_step: " << d(t.updates_per_step)
+    << "\n  explore_start: {epsilon: " << d(t.explore_start.epsilon)
+    << ", delta: " << d(t.explore_start.delta) << "}\n  explore_end: {epsilon: "
+    << d(t.explore_end.epsilon) << ", delta: " << d(t.explore_end.delta)
+    << "}\n  explore_decay_steps: " << t.explore_decay_steps
+    << "\n  eval_every_steps: " << t.eval_every_steps << "\n  eval_episodes: " << t.eval_episodes
+    << "\n  log_every_updates: " << t.log_every_updates << "\n  out_dir: \"" << t.out_dir
+    << "\"\n  progress: " << (t.progress ? "true" : "false")
+    << "\n  demo_episodes: " << t.demo_episodes << "\n  eval_suite: \"" << t.eval_suite
+    << "\"\n  checkpoint_every_steps: " << t.checkpoint_every_steps << "\n";
+  o << "agent:\n  actor_encoder: " << widths(a.actor.encoder)
+    << "\n  actor_head: " << widths(a.actor.head)
+    << "\n  critic_encoder: " << widths(a.critic.encoder)
+    << "\n  critic_head: " << widths(a.critic.head)
+    << "\n  layer_norm: " << (a.actor.layer_norm ? "true" : "false")
+    << "\n  preact_penalty: " << d(a.preact_penalty) << "\n  actor_lr: " << d(a.actor_lr)
+    << "\n  critic_lr: " << d(a.critic_lr) << "\n  tau: " << d(a.tau)
+    << "\n  policy_delay: " << a.policy_delay << "\n  target_noise: " << d(a.target_noise)
+    << "\n  target_noise_clip: " << d(a.target_noise_clip) << "\n  grad_clip: " << d(a.grad_clip)
+    << "\n  seed: " << a.seed << "\n";
+  o << "replay:\n  capacity_transitions: " << r.capacity_transitions
+    << "\n  capacity_bytes: " << r.capacity_bytes << "\n  demo_fraction: " << d(r.demo_fraction)
+    << "\n  n_step: " << r.n_step << "\n  gamma: " << d(r.gamma) << "\n";
+  o << "observation:\n  ego_size: " << s.observation.ego_size
+    << "\n  ego_window: " << d(s.observation.ego_window)
+    << "\n  ego_channels: " << flags(s.observation.ego_channels) << "\n";
+  return o.str();
+}
+
+}  // namespace flatslide

@@ -1,0 +1,50 @@
+# flatslide training settings: the learner side of a run (the world - physics,
+# task, reward, scenes - is in default.yaml). Every key is optional: an absent
+# key keeps the value shown here. Reference: docs/learning.md.
+
+trainer:                         # the in-process trainer (tools/train)
+  env_steps: 20000               # count, environment steps; the last episode is finished
+  objects: 3                     # count, objects per training scene
+  targets: 1                     # count, of which targets
+  warmup_steps: 500              # count, random actions before learning starts
+  batch_size: 128                # transitions per update
+  updates_per_step: 0.5          # learner updates per environment step
+  explore_start: {epsilon: 0.3, delta: 0.2}  # random-object probability; action noise std (action units)
+  explore_end: {epsilon: 0.05, delta: 0.1}   # reached after explore_decay_steps
+  explore_decay_steps: 10000     # count, environment steps of the linear decay
+  eval_every_steps: 2000         # count, greedy evaluation period (0 = none)
+  eval_episodes: 20              # count, fixed seeded scenes per evaluation
+  log_every_updates: 200         # count, "update" metric lines period
+  out_dir: "runs/latest"         # path, metrics.jsonl, config files, checkpoint/
+  progress: true                 # bool, progress line on stderr
+  demo_episodes: 0               # count, scripted-expert episodes in the demo buffer
+  eval_suite: ""                 # path, suite file for a final evaluation ("" = none)
+  checkpoint_every_steps: 5000   # count, checkpoint period in environment steps (0 = end only)
+
+agent:                           # the paper's method (TD3 on (k, d, theta))
+  actor_encoder: [128, 128]      # widths, per-object encoder of the policy
+  actor_head: [128]              # widths, policy head
+  critic_encoder: [128, 128]     # widths, per-object encoder of each critic
+  critic_head: [128]             # widths, critic head
+  layer_norm: false              # bool, LayerNorm after every hidden layer
+  preact_penalty: 0.01           # unitless, mean(u^2) weight keeping tanh(u) unsaturated
+  actor_lr: 0.0003               # Adam learning rate of the policy
+  critic_lr: 0.0003              # Adam learning rate of the critics
+  tau: 0.005                     # unitless, Polyak factor of the target networks
+  policy_delay: 2                # count, critic updates per policy update
+  target_noise: 0.1              # action units, std of the target policy smoothing
+  target_noise_clip: 0.3         # action units, its clip
+  grad_clip: 10.0                # global gradient norm
+  seed: 1                        # weight initialisation
+
+replay:                          # train buffer B_t and demo buffer B_d
+  capacity_transitions: 200000   # count, per buffer
+  capacity_bytes: 536870912      # bytes (512 MiB), per buffer
+  demo_fraction: 0.25            # fraction of every batch from B_d (when it holds demos)
+  n_step: 1                      # count, steps of the n-step return
+  gamma: 0.95                    # unitless, discount per step
+
+observation:                     # what the networks see of an object
+  ego_size: 8                    # px, egocentric masks are ego_size x ego_size (0 = none)
+  ego_window: 0.3                # m, side of the egocentric window
+  ego_channels: [true, true, false, true, false]  # self, others, targets, table, outside

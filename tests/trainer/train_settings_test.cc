@@ -1,0 +1,60 @@
+#include <gtest/gtest.h>
+
+#include "flatslide/train_settings.h"
+#include "flatslide/yaml_fields.h"
+
+namespace flatslide {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_train_settings(text, "t.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrainSettingsTest, DefaultFileHoldsExactlyTheDefaults) {
+  const TrainSettings from_file = load_train_settings(default_train_settings_path());
+  EXPECT_EQ(dump_train_settings(from_file), dump_train_settings(TrainSettings{}));
+}
+
+TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
+  TrainSettings s;
+  s.trainer.env_steps = 123;
+  s.trainer.explore_end = {0.01, 0.02};
+  s.trainer.eval_suite = "deploy/suites/r3.yaml";
+  s.agent.critic.encoder = {64, 32};
+  s.agent.actor.layer_norm = s.agent.critic.layer_norm = true;
+  s.agent.critic_lr = 1e-4;
+  s.replay.n_step = 3;
+  s.observation.ego_channels = {true, false, true, false, true};
+  const std::string text = dump_train_settings(s);
+  EXPECT_EQ(dump_train_settings(parse_train_settings(text, "dump.yaml")), text);
+}
+
+TEST(TrainSettingsTest, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = error_of("trainer:\n  env_step: 5\n");
+  EXPECT_NE(e.find("t.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("trainer.env_step"), std::string::npos) << e;
+  EXPECT_NE(e.find("env_steps"), std::string::npos) << e;  // the suggestion
+}
+
+TEST(TrainSettingsTest, ValueOutOfRangeNamesTheRange) {
+  const std::string e = error_of("agent:\n  tau: 2\n");
+  EXPECT_NE(e.find("t.yaml:2: agent.tau: 2 is out of range [0"), std::string::npos) << e;
+}
+
+TEST(TrainSettingsTest, MoreTargetsThanObjectsIsRejected) {
+  const std::string e = error_of("trainer:\n  objects: 2\n  targets: 3\n");
+  EXPECT_NE(e.find("trainer.targets"), std::string::npos) << e;
+}
+
+TEST(TrainSettingsTest, EgoChannelsNeedFiveFlags) {
+  const std::string e = error_of("observation:\n  ego_channels: [true]\n");
+  EXPECT_NE(e.find("observation.ego_channels"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace flatslide
