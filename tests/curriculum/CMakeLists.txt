@@ -1,0 +1,1 @@
+flatslide_test(curriculum_test SOURCES curriculum_test.cc LIBS flatslide_curriculum)
