@@ -20,6 +20,25 @@ trainer:                         # the in-process trainer (tools/train)
   demo_episodes: 0               # count, scripted-expert episodes in the demo buffer
   eval_suite: ""                 # path, suite file for a final evaluation ("" = none)
   checkpoint_every_steps: 5000   # count, checkpoint period in environment steps (0 = end only)
+  curriculum: false              # bool, Algorithm 1's curriculum decides objects, targets, exploration
+
+curriculum:                      # Algorithm 1 (common/curriculum/include/flatslide/curriculum.h)
+  min_objects: 2                 # count, mu starts here (1 target, 1 obstacle)
+  max_objects: 9                 # count, n
+  sigma_alpha: 0.1               # unitless, sigma = sigma_alpha * (n - 1) objects
+  window: 50                     # episodes, m: mu is updated every window episodes
+  beta_high: 0.8                 # success rate above which mu rises
+  beta_low: 0.4                  # success rate below which mu falls
+  targets: third                 # third (round(n/3), as the suites) or paper (T +-1 with mu)
+  demo_alpha: 0.8                # p_d = clip(1 - zeta / demo_alpha, demo_eps_1, demo_eps_2)
+  demo_eps_1: 0.05               # p_d floor
+  demo_eps_2: 0.5                # p_d ceiling
+  demo_episodes_limit: 20000     # episodes, M_0: no demo-state starts after these
+  epsilon_start: 0.3             # probability of a random object
+  delta_start: 0.2               # action units, std of the action noise
+  xi: 0.999                      # decay of epsilon and delta per episode once mu = max_objects
+  epsilon_floor: 0.02            # epsilon never decays below this
+  delta_floor: 0.05              # delta never decays below this
 
 agent:                           # the paper's method (TD3 on (k, d, theta))
   actor_encoder: [128, 128]      # widths, per-object encoder of the policy

@@ -30,6 +30,9 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.critic_lr = 1e-4;
   s.replay.n_step = 3;
   s.observation.ego_channels = {true, false, true, false, true};
+  s.trainer.curriculum = true;
+  s.trainer.curriculum_config.targets = TargetRule::kPaper;
+  s.trainer.curriculum_config.window = 7;
   const std::string text = dump_train_settings(s);
   EXPECT_EQ(dump_train_settings(parse_train_settings(text, "dump.yaml")), text);
 }
@@ -54,6 +57,12 @@ TEST(TrainSettingsTest, MoreTargetsThanObjectsIsRejected) {
 TEST(TrainSettingsTest, EgoChannelsNeedFiveFlags) {
   const std::string e = error_of("observation:\n  ego_channels: [true]\n");
   EXPECT_NE(e.find("observation.ego_channels"), std::string::npos) << e;
+}
+
+TEST(TrainSettingsTest, InconsistentCurriculumIsNamed) {
+  const std::string e = error_of("curriculum:\n  beta_low: 0.9\n");
+  EXPECT_NE(e.find("t.yaml:1: curriculum: need 0 <= beta_low <= beta_high"), std::string::npos)
+      << e;
 }
 
 }  // namespace

@@ -78,11 +78,21 @@ std::vector<float> actor_weights(InProcessTrainer& t) {
   return w;
 }
 
-TEST(InProcessTrainerTest, ResumedRunEndsExactlyLikeAnUninterruptedOne) {
-  const std::string base = ::testing::TempDir() + "/flatslide_trainer_resume_";
+class ResumeTest : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ResumeTest, ResumedRunEndsExactlyLikeAnUninterruptedOne) {
+  const std::string base = ::testing::TempDir() + "/flatslide_trainer_resume_" +
+                           (GetParam() ? "curriculum_" : "");
   std::filesystem::remove_all(base + "a");
   std::filesystem::remove_all(base + "b");
   AppConfig app;
+  auto short_run = [&](const std::string& dir) {
+    TrainerConfig t = flatslide::short_run(dir);
+    t.curriculum = GetParam();
+    t.curriculum_config.window = 5;  // mu moves within the short run
+    t.curriculum_config.max_objects = 4;
+    return t;
+  };
   TrainerConfig whole = short_run(base + "a");
   whole.checkpoint_every_steps = 0;
   InProcessTrainer uninterrupted(app, whole, OursConfig{}, ObservationConfig{}, ReplayConfig{});
@@ -100,6 +110,27 @@ TEST(InProcessTrainerTest, ResumedRunEndsExactlyLikeAnUninterruptedOne) {
   resumed.run();
   EXPECT_EQ(resumed.agent().updates(), uninterrupted.agent().updates());
   EXPECT_EQ(actor_weights(resumed), actor_weights(uninterrupted));
+}
+
+INSTANTIATE_TEST_SUITE_P(WithAndWithoutCurriculum, ResumeTest, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "curriculum" : "fixed"; });
+
+TEST(InProcessTrainerTest, CurriculumDecidesTheObjectCounts) {
+  TrainerConfig t = short_run(::testing::TempDir() + "/flatslide_trainer_curriculum");
+  std::filesystem::remove_all(t.out_dir);
+  t.curriculum = true;
+  t.objects = 7;  // ignored: the curriculum starts at 2 objects
+  InProcessTrainer trainer(AppConfig{}, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  trainer.run();
+  std::ifstream in(t.out_dir + "/metrics.jsonl");
+  int episodes = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("\"type\":\"episode\"") == std::string::npos) continue;
+    ++episodes;
+    EXPECT_NE(line.find("\"curriculum/mu\":2"), std::string::npos) << line;
+    EXPECT_EQ(line.find("\"objects\":7"), std::string::npos) << line;
+  }
+  EXPECT_GT(episodes, 0);
 }
 
 TEST(InProcessTrainerTest, ResumingWithoutACheckpointSaysSo) {

@@ -53,6 +53,7 @@ void read_trainer(const YamlNode& node, TrainerConfig& t) {
   r.read("demo_episodes", t.demo_episodes, 0, 1000000);
   r.read("eval_suite", t.eval_suite);
   read_int64(r, "checkpoint_every_steps", t.checkpoint_every_steps, 0, int64_t{1} << 40);
+  r.read("curriculum", t.curriculum);
   r.finish();
   if (t.targets > t.objects) {
     YamlNode at = find_path(node, "targets");
@@ -60,6 +61,30 @@ void read_trainer(const YamlNode& node, TrainerConfig& t) {
     at.fail("more targets (" + std::to_string(t.targets) + ") than objects (" +
             std::to_string(t.objects) + ")");
   }
+}
+
+void read_curriculum(const YamlNode& node, CurriculumConfig& c) {
+  MapReader r(node);
+  r.read("min_objects", c.min_objects, 2, 32);
+  r.read("max_objects", c.max_objects, 2, 32);
+  r.read("sigma_alpha", c.sigma_alpha, open_closed(0, 10));
+  r.read("window", c.window, 1, 1000000);
+  r.read("beta_high", c.beta_high, closed(0, 1));
+  r.read("beta_low", c.beta_low, closed(0, 1));
+  if (auto n = r.get("targets")) {
+    c.targets = read_name(*n, {"third", "paper"}) == 0 ? TargetRule::kThird : TargetRule::kPaper;
+  }
+  r.read("demo_alpha", c.demo_alpha, open_closed(0, 1));
+  r.read("demo_eps_1", c.demo_eps_1, closed(0, 1));
+  r.read("demo_eps_2", c.demo_eps_2, closed(0, 1));
+  read_int64(r, "demo_episodes_limit", c.demo_episodes_limit, 0, int64_t{1} << 40);
+  r.read("epsilon_start", c.epsilon_start, closed(0, 1));
+  r.read("delta_start", c.delta_start, closed(0, 2));
+  r.read("xi", c.xi, open_closed(0, 1));
+  r.read("epsilon_floor", c.epsilon_floor, closed(0, 1));
+  r.read("delta_floor", c.delta_floor, closed(0, 2));
+  r.finish();
+  if (const std::string e = validate(c); !e.empty()) node.fail(e);
 }
 
 void read_agent(const YamlNode& node, OursConfig& a) {
@@ -139,6 +164,7 @@ TrainSettings parse_train_settings(const std::string& yaml_text, const std::stri
   section(r, "agent", read_agent, s.agent);
   section(r, "replay", read_replay, s.replay);
   section(r, "observation", read_observation, s.observation);
+  section(r, "curriculum", read_curriculum, s.trainer.curriculum_config);
   r.finish();
   return s;
 }
@@ -164,7 +190,19 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  log_every_updates: " << t.log_every_updates << "\n  out_dir: \"" << t.out_dir
     << "\"\n  progress: " << (t.progress ? "true" : "false")
     << "\n  demo_episodes: " << t.demo_episodes << "\n  eval_suite: \"" << t.eval_suite
-    << "\"\n  checkpoint_every_steps: " << t.checkpoint_every_steps << "\n";
+    << "\"\n  checkpoint_every_steps: " << t.checkpoint_every_steps
+    << "\n  curriculum: " << (t.curriculum ? "true" : "false") << "\n";
+  const CurriculumConfig& c = t.curriculum_config;
+  o << "curriculum:\n  min_objects: " << c.min_objects << "\n  max_objects: " << c.max_objects
+    << "\n  sigma_alpha: " << d(c.sigma_alpha) << "\n  window: " << c.window
+    << "\n  beta_high: " << d(c.beta_high) << "\n  beta_low: " << d(c.beta_low)
+    << "\n  targets: " << (c.targets == TargetRule::kThird ? "third" : "paper")
+    << "\n  demo_alpha: " << d(c.demo_alpha) << "\n  demo_eps_1: " << d(c.demo_eps_1)
+    << "\n  demo_eps_2: " << d(c.demo_eps_2) << "\n  demo_episodes_limit: "
+    << c.demo_episodes_limit << "\n  epsilon_start: " << d(c.epsilon_start)
+    << "\n  delta_start: " << d(c.delta_start) << "\n  xi: " << d(c.xi)
+    << "\n  epsilon_floor: " << d(c.epsilon_floor) << "\n  delta_floor: " << d(c.delta_floor)
+    << "\n";
   o << "agent:\n  actor_encoder: " << widths(a.actor.encoder)
     << "\n  actor_head: " << widths(a.actor.head)
     << "\n  critic_encoder: " << widths(a.critic.encoder)

@@ -5,6 +5,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -32,6 +33,37 @@ ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
       std::clamp<std::size_t>(static_cast<std::size_t>(std::max<int64_t>(1, t.warmup_steps)), 1,
                               r.capacity_transitions);
   return r;
+}
+
+// The curriculum's state as lines of trainer.txt (the generator last, on a
+// line of its own: its text has spaces).
+void write_curriculum(std::ostream& out, const CurriculumState& s) {
+  out << "curriculum " << s.mu << ' ' << s.paper_targets << ' ' << s.zeta << ' ' << s.epsilon
+      << ' ' << s.delta << ' ' << s.episodes << ' ' << s.window_objects.size();
+  for (size_t i = 0; i < s.window_objects.size(); ++i) {
+    out << ' ' << s.window_objects[i] << ' ' << (s.window_successes[i] ? 1 : 0);
+  }
+  out << "\n" << s.rng << "\n";
+}
+
+CurriculumState read_curriculum(std::istream& in, const std::string& file) {
+  CurriculumState s;
+  std::string key;
+  size_t n = 0;
+  if (!(in >> key >> s.mu >> s.paper_targets >> s.zeta >> s.epsilon >> s.delta >> s.episodes >>
+        n) ||
+      key != "curriculum" || n > 100000) {
+    throw std::runtime_error(file + ": expected the curriculum state");
+  }
+  for (size_t i = 0; i < n; ++i) {
+    int objects = 0, success = 0;
+    if (!(in >> objects >> success)) throw std::runtime_error(file + ": truncated curriculum");
+    s.window_objects.push_back(objects);
+    s.window_successes.push_back(success != 0);
+  }
+  in >> std::ws;
+  std::getline(in, s.rng);
+  return s;
 }
 
 std::filesystem::path checkpoint_path(const std::string& out_dir) {
@@ -85,11 +117,23 @@ struct InProcessTrainer::Impl {
         recorder(rc.n_step, rc.gamma), recorder_n_step(rc.n_step), recorder_gamma(rc.gamma),
         builder(obs, agent), random_policy(a.seed),
         policy(agent, obs), update_rng(a.seed + 7),
-        metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume) {}
+        metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume) {
+    if (t.curriculum) curriculum.emplace(t.curriculum_config, a.seed + 11);
+  }
 
-  Scene training_scene(uint64_t episode) const {
-    return random_scene(app.table, app.sim.workspace, app.scenes, tc.objects, tc.targets,
+  std::optional<CurriculumController> curriculum;
+  EpisodePlan plan;  // this episode's object and target counts
+
+  Scene training_scene(uint64_t episode) {
+    plan = curriculum ? curriculum->plan_episode() : EpisodePlan{tc.objects, tc.targets, false};
+    return random_scene(app.table, app.sim.workspace, app.scenes, plan.objects, plan.targets,
                         derive_seed(app.seed, episode));
+  }
+  Exploration exploration() const {
+    if (curriculum) return {curriculum->epsilon(), curriculum->delta()};
+    const double f = double(env_steps - tc.warmup_steps) /
+                     double(std::max<int64_t>(1, tc.explore_decay_steps));
+    return lerp(tc.explore_start, tc.explore_end, f);
   }
   void record_demonstrations();
   EvalResult greedy_episodes(const std::vector<Scene>& scenes, uint64_t seed);
@@ -125,8 +169,14 @@ void InProcessTrainer::Impl::record_demonstrations() {
   EpisodeRecorder demo_recorder(recorder_n_step, recorder_gamma);
   int successes = 0;
   for (int i = 0; i < tc.demo_episodes; ++i) {
-    const Scene scene = random_scene(app.table, app.sim.workspace, app.scenes, tc.objects,
-                                     tc.targets, derive_seed(app.seed ^ 0xD3D0, i));
+    int objects = tc.objects, targets = tc.targets;
+    if (curriculum) {  // spread over the curriculum's object counts
+      const CurriculumConfig& cc = tc.curriculum_config;
+      objects = cc.min_objects + i % (cc.max_objects - cc.min_objects + 1);
+      targets = curriculum->targets_for(objects);
+    }
+    const Scene scene = random_scene(app.table, app.sim.workspace, app.scenes, objects, targets,
+                                     derive_seed(app.seed ^ 0xD3D0, i));
     env.reset(scene);
     demo_recorder.begin(env, {static_cast<uint64_t>(i), /*actor_id=*/0, false});
     expert.begin_episode(env, i);
@@ -146,8 +196,7 @@ void InProcessTrainer::Impl::record_demonstrations() {
 
 void InProcessTrainer::Impl::run_episode_step() {
   const bool warm = env_steps < tc.warmup_steps;
-  const double f = double(env_steps - tc.warmup_steps) / double(std::max<int64_t>(1, tc.explore_decay_steps));
-  policy.set_exploration(lerp(tc.explore_start, tc.explore_end, f));
+  policy.set_exploration(exploration());
   const SlideAction a = warm ? random_policy.act(env) : policy.act(env);
   const StepResult r = env.step(a);
   recorder.observe(a, r);
@@ -168,8 +217,9 @@ void InProcessTrainer::Impl::log_episode() {
   const bool success = env.end() == EpisodeEnd::kSuccess;
   recent.push_back(success);
   if (recent.size() > 100) recent.pop_front();
-  metrics.episode(env_steps, episodes, tc.objects, tc.targets, env.steps(),
-                  std::string(episode_end_name(env.end())));
+  metrics.episode(env_steps, episodes, plan.objects, plan.targets, env.steps(),
+                  std::string(episode_end_name(env.end())), curriculum ? curriculum->mu() : 0);
+  if (curriculum) curriculum->report(plan.objects, success);
 }
 
 void InProcessTrainer::Impl::progress(bool final) {
@@ -290,6 +340,7 @@ void InProcessTrainer::Impl::save(const std::filesystem::path& dir) {
       << "env_steps " << env_steps << "\nepisodes " << episodes << "\nupdates " << updates
       << "\nupdates_due " << updates_due << "\ncarry " << sampler.carry()
       << "\nrejected " << rejected_transitions << "\nupdate_rng " << update_rng << "\n";
+  if (curriculum) write_curriculum(out, curriculum->state());
   if (!out) throw std::runtime_error("cannot write " + (dir / "trainer.txt").string());
 }
 
@@ -313,6 +364,7 @@ void InProcessTrainer::Impl::load(const std::filesystem::path& dir) {
   read("carry", carry);
   read("rejected", rejected_transitions);
   read("update_rng", update_rng);
+  if (curriculum) curriculum->restore(read_curriculum(in, (dir / "trainer.txt").string()));
   agent.load(dir / "agent");
   std::ifstream train_in(dir / "train.replay", std::ios::binary);
   buffer.load(train_in);

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "flatslide/app_config.h"
+#include "flatslide/curriculum.h"
 #include "flatslide/ours_agent.h"
 #include "flatslide/observation.h"
 #include "flatslide/replay_config.h"
@@ -55,6 +56,14 @@ struct TrainerConfig {
   // the swap is done, and used when checkpoint is missing).
   int64_t checkpoint_every_steps = 5000;
   bool resume = false;               // continue from <out_dir>/checkpoint
+  // Algorithm 1's curriculum (common/curriculum): each episode's object and
+  // target counts and the exploration (epsilon, delta) come from the
+  // controller instead of objects/targets and explore_*; its state is part
+  // of the checkpoint. Demo-state starts are not built yet: the controller's
+  // demo_start is ignored. With demo_episodes, the demonstrations are spread
+  // over min_objects ... max_objects.
+  bool curriculum = false;
+  CurriculumConfig curriculum_config;
   std::string out_dir = "runs/latest";
   bool progress = true;              // the stderr progress line
 };
