@@ -1,5 +1,7 @@
 #include "flatslide/curriculum.h"
 
+#include "flatslide/random.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -7,18 +9,6 @@
 #include <stdexcept>
 
 namespace flatslide {
-
-namespace {
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-double standard_normal(std::mt19937_64& rng) {
-  const double u1 = 1.0 - uniform01(rng);
-  const double u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-}  // namespace
 
 std::string validate(const CurriculumConfig& c) {
   if (c.min_objects < 2) return "min_objects must be at least 2 (a target and an obstacle)";
