@@ -231,11 +231,13 @@ void InProcessTrainer::Impl::progress(bool final) {
   const double secs = std::chrono::duration<double>(now - start).count();
   std::fprintf(stderr,
                "\r[train] step %lld/%lld  episodes %lld  success(last %zu) %3.0f%%  updates %lld "
-               "(%.1f/s)  buffer %zu  critic %.3f  Q %.2f  eval %3.0f%%   %s",
+               "(%.1f/s)  buffer %zu  critic %.3f  Q %.2f  eval %3.0f%%%s   %s",
                (long long)env_steps, (long long)tc.env_steps, (long long)episodes, recent.size(),
                recent.empty() ? 0.0 : 100.0 * wins / recent.size(), (long long)updates,
                updates / std::max(secs, 1e-9), buffer.size(), last.critic_loss, last.q_mean,
-               100 * last_eval.success_rate, final ? "\n" : "");
+               100 * last_eval.success_rate,
+               curriculum ? ("  mu " + std::to_string(curriculum->mu())).c_str() : "",
+               final ? "\n" : "");
 }
 
 InProcessTrainer::InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer,
