@@ -13,6 +13,8 @@
 #include "flatslide/rollout.h"
 #include "flatslide/scene_file.h"
 
+#include "cli.h"
+
 namespace flatslide {
 namespace {
 
@@ -83,18 +85,14 @@ int run(const Args& a) {
   std::string json = "{\"policy\": \"" + std::string(policy->name()) + "\"";
   for (const std::string& name : split(a.suites)) {
     const Suite suite = load_suite_file(repository_root() + "/deploy/suites/" + name + ".yaml");
-    const size_t n = a.episodes > 0 ? std::min<size_t>(a.episodes, suite.scenes.size())
-                                    : suite.scenes.size();
-    int wins = 0, falls = 0, actions = 0;
-    for (size_t i = 0; i < n; ++i) {
-      const EpisodeSummary e = run_episode(env, *policy, suite.scenes[i], app.seed + i);
-      wins += e.success() ? 1 : 0;
-      falls += e.end == EpisodeEnd::kFell ? 1 : 0;
-      actions += e.actions;
+    std::vector<Scene> scenes = suite.scenes;
+    if (a.episodes > 0 && static_cast<size_t>(a.episodes) < scenes.size()) {
+      scenes.resize(a.episodes);
     }
-    const double success = n ? 100.0 * wins / n : 0, mean = n ? double(actions) / n : 0;
-    std::printf("%s: %zu episodes, success %.1f%%, actions %.2f, falls %d\n", name.c_str(), n,
-                success, mean, falls);
+    const EpisodeTally t = run_episodes(env, *policy, scenes, app.seed);
+    const double success = 100.0 * t.success_rate(), mean = t.mean_actions();
+    std::printf("%s: %d episodes, success %.1f%%, actions %.2f, falls %d\n", name.c_str(),
+                t.episodes, success, mean, t.falls);
     char buf[128];
     std::snprintf(buf, sizeof(buf), ", \"success_%s\": %.1f, \"actions_%s\": %.2f", name.c_str(),
                   success, name.c_str(), mean);
@@ -108,17 +106,6 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  flatslide::Args a;
-  bool help = false;
-  try {
-    if (!flatslide::parse(argc, argv, a, help)) return 2;
-    if (help) {
-      flatslide::print_help();
-      return 0;
-    }
-    return flatslide::run(a);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "evaluate: %s\n", e.what());
-    return 1;
-  }
+  return flatslide::cli_main<flatslide::Args>("evaluate", argc, argv, flatslide::parse,
+                                               flatslide::print_help, flatslide::run);
 }

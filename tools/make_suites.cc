@@ -17,6 +17,8 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/scenegen.h"
 
+#include "cli.h"
+
 namespace flatslide {
 namespace {
 
@@ -183,17 +185,6 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  flatslide::Options options;
-  bool help = false;
-  if (!flatslide::parse(argc, argv, options, help)) return 2;
-  if (help) {
-    flatslide::print_help();
-    return 0;
-  }
-  try {
-    return flatslide::run(options);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "make_suites: %s\n", e.what());
-    return 1;
-  }
+  return flatslide::cli_main<flatslide::Options>("make_suites", argc, argv, flatslide::parse,
+                                               flatslide::print_help, flatslide::run);
 }

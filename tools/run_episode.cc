@@ -19,6 +19,8 @@
 #include "flatslide/rollout.h"
 #include "flatslide/scene_file.h"
 
+#include "cli.h"
+
 namespace flatslide {
 namespace {
 
@@ -165,17 +167,6 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  flatslide::Options o;
-  bool help = false;
-  try {
-    if (!flatslide::parse(argc, argv, o, help)) return 2;
-    if (help) {
-      flatslide::print_help();
-      return 0;
-    }
-    return flatslide::run(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "run_episode: %s\n", e.what());
-    return 1;
-  }
+  return flatslide::cli_main<flatslide::Options>("run_episode", argc, argv, flatslide::parse,
+                                               flatslide::print_help, flatslide::run);
 }

@@ -9,6 +9,8 @@
 #include "flatslide/app_config.h"
 #include "flatslide/train_settings.h"
 
+#include "cli.h"
+
 namespace flatslide {
 namespace {
 
@@ -105,17 +107,6 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  flatslide::Args a;
-  bool help = false;
-  try {
-    if (!flatslide::parse(argc, argv, a, help)) return 2;
-    if (help) {
-      flatslide::print_help();
-      return 0;
-    }
-    return flatslide::run(a);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "train: %s\n", e.what());
-    return 1;
-  }
+  return flatslide::cli_main<flatslide::Args>("train", argc, argv, flatslide::parse,
+                                               flatslide::print_help, flatslide::run);
 }

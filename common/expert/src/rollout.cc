@@ -18,4 +18,17 @@ EpisodeSummary run_episode(SlideEnv& env, Policy& policy, const Scene& scene,
   return summary;
 }
 
+EpisodeTally run_episodes(SlideEnv& env, Policy& policy, const std::vector<Scene>& scenes,
+                          uint64_t first_seed) {
+  EpisodeTally t;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const EpisodeSummary e = run_episode(env, policy, scenes[i], first_seed + i);
+    ++t.episodes;
+    t.successes += e.success() ? 1 : 0;
+    t.falls += e.end == EpisodeEnd::kFell ? 1 : 0;
+    t.actions += e.actions;
+  }
+  return t;
+}
+
 }  // namespace flatslide

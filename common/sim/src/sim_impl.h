@@ -45,6 +45,7 @@ struct Simulator::Impl {
   std::vector<bool> asleep;   // collisions off, gravity cancelled
   std::vector<bool> frozen;   // fell far below the table: out of the simulation
   std::vector<Rect> sleeper_bounds;  // table frame, footprint box when put to sleep
+  std::vector<Rect> bounds;          // table frame, footprint box of each awake object
   std::vector<Rect> awake_bounds;    // scratch for wake_touched
   std::vector<int> still_steps;      // consecutive still steps of each object
   int pressed = -1;                  // object under the pad in this primitive
@@ -72,6 +73,10 @@ struct Simulator::Impl {
   // Sleeping (see sleep.cc).
   void set_asleep(int i, bool sleep);
   void sleep_all_but(int pressed);
+  // Footprint boxes of the awake objects, once per step (both sleep checks
+  // read them).
+  void refresh_bounds();
+  Rect pad_bounds() const;
   void wake_touched();
   void sleep_resting();
   void wake_all();

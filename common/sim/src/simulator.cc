@@ -36,6 +36,7 @@ Simulator::Impl::Impl(const SimConfig& c, const Scene& s)
   asleep.assign(slots.size(), false);
   frozen.assign(slots.size(), false);
   sleeper_bounds.assign(slots.size(), Rect{});
+  bounds.assign(slots.size(), Rect{});
   still_steps.assign(slots.size(), 0);
   park_pad();
   mj_forward(model.get(), data.get());
@@ -111,6 +112,7 @@ void Simulator::Impl::step() {
   solver_iterations += data->solver_iter;
   max_contacts = std::max(max_contacts, data->ncon);
   contact_sum += data->ncon;
+  if (config.physics.sleep_far_objects) refresh_bounds();
   sleep_resting();
   wake_touched();
   freeze_fallen();

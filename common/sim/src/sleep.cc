@@ -36,13 +36,26 @@ Polygon Simulator::Impl::current_footprint(int i) const {
   return world_footprint(scene.objects[i].shape, object_state(i).pose);
 }
 
+Rect Simulator::Impl::pad_bounds() const {
+  const Vec2 c{data->qpos[pusher_qpos[0]], data->qpos[pusher_qpos[1]]};
+  const double h = config.pusher.pad_size / 2;
+  return {c.x - h, c.x + h, c.y - h, c.y + h};
+}
+
+void Simulator::Impl::refresh_bounds() {
+  for (size_t i = 0; i < slots.size(); ++i) {
+    if (!asleep[i] && !frozen[i]) bounds[i] = bounding_rect(current_footprint(static_cast<int>(i)));
+  }
+}
+
 void Simulator::Impl::sleep_all_but(int pressed) {
   if (!config.physics.sleep_far_objects) return;
+  refresh_bounds();
   for (size_t i = 0; i < slots.size(); ++i) {
     const int k = static_cast<int>(i);
     if (frozen[i] || k == pressed) continue;
     set_asleep(k, true);
-    sleeper_bounds[i] = bounding_rect(current_footprint(k));
+    sleeper_bounds[i] = bounds[i];
   }
   wake_touched();
 }
@@ -50,15 +63,11 @@ void Simulator::Impl::sleep_all_but(int pressed) {
 void Simulator::Impl::wake_touched() {
   if (!config.physics.sleep_far_objects) return;
   const double wake = config.physics.wake_distance;
-  // Bounding boxes of everything awake: the pad and the awake objects.
-  awake_bounds.clear();
-  const Vec2 pad_xy{data->qpos[pusher_qpos[0]], data->qpos[pusher_qpos[1]]};
-  const double h = config.pusher.pad_size / 2;
-  awake_bounds.push_back({pad_xy.x - h, pad_xy.x + h, pad_xy.y - h, pad_xy.y + h});
+  // Bounding boxes of everything awake: the pad and the awake objects
+  // (bounds[] as of the last refresh_bounds()).
+  awake_bounds.assign(1, pad_bounds());
   for (size_t i = 0; i < slots.size(); ++i) {
-    if (!asleep[i] && !frozen[i]) {
-      awake_bounds.push_back(bounding_rect(current_footprint(static_cast<int>(i))));
-    }
+    if (!asleep[i] && !frozen[i]) awake_bounds.push_back(bounds[i]);
   }
   // A sleeper near anything awake wakes, and may wake its own neighbours.
   for (size_t next = 0; next < awake_bounds.size(); ++next) {
@@ -66,6 +75,7 @@ void Simulator::Impl::wake_touched() {
     for (size_t j = 0; j < slots.size(); ++j) {
       if (!asleep[j] || frozen[j] || !rects_overlap(awake, sleeper_bounds[j], wake)) continue;
       set_asleep(static_cast<int>(j), false);
+      bounds[j] = sleeper_bounds[j];
       awake_bounds.push_back(sleeper_bounds[j]);
     }
   }
@@ -77,32 +87,26 @@ void Simulator::Impl::sleep_resting() {
   const int needed =
       std::max(1, static_cast<int>(std::ceil(p.settle_hold / model->opt.timestep)));
   // Bounding boxes of what moves: the pad and awake objects not yet still.
-  awake_bounds.clear();
-  const Vec2 pad_xy{data->qpos[pusher_qpos[0]], data->qpos[pusher_qpos[1]]};
-  const double h = config.pusher.pad_size / 2;
-  awake_bounds.push_back({pad_xy.x - h, pad_xy.x + h, pad_xy.y - h, pad_xy.y + h});
+  awake_bounds.assign(1, pad_bounds());
   for (size_t i = 0; i < slots.size(); ++i) {
     if (asleep[i] || frozen[i]) continue;
     const int k = static_cast<int>(i);
     const bool still = object_speed(k) < p.settle_speed && object_spin(k) < p.settle_spin;
     still_steps[i] = still ? still_steps[i] + 1 : 0;
-    if (still_steps[i] < needed || k == pressed) {
-      awake_bounds.push_back(bounding_rect(current_footprint(k)));
-    }
+    if (still_steps[i] < needed || k == pressed) awake_bounds.push_back(bounds[i]);
   }
   // An awake object that has been still long enough, away from anything that
   // moves, goes back to sleep.
   for (size_t i = 0; i < slots.size(); ++i) {
     const int k = static_cast<int>(i);
     if (asleep[i] || frozen[i] || k == pressed || still_steps[i] < needed) continue;
-    const Rect mine = bounding_rect(current_footprint(k));
     const bool near_motion =
         std::any_of(awake_bounds.begin(), awake_bounds.end(), [&](const Rect& r) {
-          return rects_overlap(mine, r, config.physics.wake_distance);
+          return rects_overlap(bounds[i], r, config.physics.wake_distance);
         });
     if (!near_motion) {
       set_asleep(k, true);
-      sleeper_bounds[i] = mine;
+      sleeper_bounds[i] = bounds[i];
     }
   }
 }

@@ -289,20 +289,8 @@ EvalResult InProcessTrainer::run() {
 EvalResult InProcessTrainer::Impl::greedy_episodes(const std::vector<Scene>& scenes,
                                                   uint64_t seed) {
   AgentPolicy greedy(agent, obs);
-  EvalResult r;
-  double actions = 0;
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    const EpisodeSummary e = run_episode(eval_env, greedy, scenes[i], seed + i);
-    r.success_rate += e.success() ? 1 : 0;
-    r.falls += e.end == EpisodeEnd::kFell ? 1 : 0;
-    actions += e.actions;
-    ++r.episodes;
-  }
-  if (r.episodes > 0) {
-    r.success_rate /= r.episodes;
-    r.mean_actions = actions / r.episodes;
-  }
-  return r;
+  const EpisodeTally t = run_episodes(eval_env, greedy, scenes, seed);
+  return {t.episodes, t.success_rate(), t.mean_actions(), t.falls};
 }
 
 EvalResult InProcessTrainer::evaluate_suite(const std::string& path) {

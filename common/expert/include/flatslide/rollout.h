@@ -27,4 +27,18 @@ using StepObserver = std::function<void(const SlideAction&, const StepResult&)>;
 EpisodeSummary run_episode(SlideEnv& env, Policy& policy, const Scene& scene,
                            uint64_t episode_seed, const StepObserver& observer = {});
 
+// Outcomes of a set of episodes (an evaluation).
+struct EpisodeTally {
+  int episodes = 0;
+  int successes = 0;
+  int falls = 0;
+  int actions = 0;  // summed over all episodes
+  double success_rate() const { return episodes > 0 ? double(successes) / episodes : 0; }
+  double mean_actions() const { return episodes > 0 ? double(actions) / episodes : 0; }
+};
+
+// One episode per scene, scene i with episode seed first_seed + i.
+EpisodeTally run_episodes(SlideEnv& env, Policy& policy, const std::vector<Scene>& scenes,
+                          uint64_t first_seed);
+
 }  // namespace flatslide
