@@ -5,7 +5,8 @@ add_library(flatslide_expert
   src/rollout.cc
   src/planar.cc
   src/proposals.cc
-  src/expert.cc)
+  src/expert.cc
+  src/demo_start.cc)
 target_include_directories(flatslide_expert PUBLIC include PRIVATE src)
 target_link_libraries(flatslide_expert
   PUBLIC flatslide_env

@@ -121,4 +121,33 @@ void CurriculumController::restore(const CurriculumState& s) {
   rng_ = rng;
 }
 
+void write_curriculum_state(std::ostream& out, const CurriculumState& s) {
+  out << "curriculum " << s.mu << ' ' << s.paper_targets << ' ' << s.zeta << ' ' << s.epsilon
+      << ' ' << s.delta << ' ' << s.episodes << ' ' << s.window_objects.size();
+  for (size_t i = 0; i < s.window_objects.size(); ++i) {
+    out << ' ' << s.window_objects[i] << ' ' << (s.window_successes[i] ? 1 : 0);
+  }
+  out << "\n" << s.rng << "\n";
+}
+
+CurriculumState read_curriculum_state(std::istream& in, const std::string& file) {
+  CurriculumState s;
+  std::string key;
+  size_t n = 0;
+  if (!(in >> key >> s.mu >> s.paper_targets >> s.zeta >> s.epsilon >> s.delta >> s.episodes >>
+        n) ||
+      key != "curriculum" || n > 100000) {
+    throw std::runtime_error(file + ": expected the curriculum state");
+  }
+  for (size_t i = 0; i < n; ++i) {
+    int objects = 0, success = 0;
+    if (!(in >> objects >> success)) throw std::runtime_error(file + ": truncated curriculum");
+    s.window_objects.push_back(objects);
+    s.window_successes.push_back(success != 0);
+  }
+  in >> std::ws;
+  std::getline(in, s.rng);
+  return s;
+}
+
 }  // namespace flatslide

@@ -30,6 +30,8 @@
 #pragma once
 
 #include <cstdint>
+#include <istream>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -78,6 +80,12 @@ struct CurriculumState {
   std::vector<bool> window_successes;
   std::string rng;               // std::mt19937_64 state, text
 };
+
+// The state as text lines for checkpoints ("curriculum mu T zeta epsilon
+// delta episodes n (objects success)*n" and the generator on a line of its
+// own), and back; read throws std::runtime_error naming `file`.
+void write_curriculum_state(std::ostream& out, const CurriculumState& state);
+CurriculumState read_curriculum_state(std::istream& in, const std::string& file);
 
 class CurriculumController {
  public:

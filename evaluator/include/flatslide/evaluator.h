@@ -1,0 +1,55 @@
+// The evaluator's core: scores the live policy (the weights topic's latest
+// packet) greedily on fixed scene suites, every `every_versions` weight
+// versions, one suite per call so the process keeps answering its
+// heartbeat in between. Plain C++: evaluator/src/main.cc moves its
+// messages over DDS; tests call it directly. Not thread-safe.
+//
+// Results also go to <out_dir>/evals.jsonl, one line per suite run with the
+// weight version they belong to.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flatslide/app_config.h"
+#include "flatslide/observation.h"
+#include "flatslide/ours_agent.h"
+#include "flatslide/protocol.h"
+
+namespace flatslide {
+
+struct EvaluatorConfig {
+  int every_versions = 20;             // E: evaluate weights versions 1, 1 + E, 1 + 2E, ...
+  std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};  // names in suites_dir
+  std::string suites_dir = "deploy/suites";  // relative to the repository root unless absolute
+  int episodes_per_suite = 20;         // the suite's first scenes (0: every scene)
+};
+
+std::string validate(const EvaluatorConfig& config);
+
+class EvaluatorCore {
+ public:
+  // Loads the suites now: throws ConfigError naming a missing or bad file.
+  EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config, const OursConfig& agent,
+                const ObservationConfig& observation, const std::filesystem::path& out_dir);
+  ~EvaluatorCore();
+
+  // Offers the latest packet. Returns false with *error on a bad packet.
+  // A version due for evaluation (see every_versions) starts a round over
+  // every suite; a newer due version arriving mid-round restarts it.
+  bool offer(const protocol::WeightsPacket& packet, std::string* error);
+  // Runs the next suite of the current round; nothing when idle.
+  std::optional<protocol::EvalReport> run_next();
+  bool busy() const;
+  uint64_t last_evaluated_version() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flatslide

@@ -1,0 +1,30 @@
+// The demonstration buffer's contents (Algorithm 1 line 4: "generate n
+// reference tracks and save them in B_d"): scripted-expert episodes on
+// random scenes, recorded as transitions like an actor's (same n-step
+// returns and discount). Object counts cycle through [min_objects,
+// max_objects] so every difficulty of the curriculum has demonstrations;
+// targets follow the curriculum's rule for each count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "flatslide/app_config.h"
+#include "flatslide/curriculum.h"
+#include "flatslide/transition.h"
+
+namespace flatslide {
+
+struct DemonstrationSummary {
+  int episodes = 0;
+  int successes = 0;
+  std::size_t transitions = 0;
+};
+
+// `episodes` demonstrations, scene i from derive_seed(seed, i).
+std::vector<Transition> expert_demonstrations(const AppConfig& app,
+                                              const CurriculumConfig& curriculum, int episodes,
+                                              int n_step, double gamma, uint64_t seed,
+                                              DemonstrationSummary* summary = nullptr);
+
+}  // namespace flatslide

@@ -1,0 +1,199 @@
+// The actor and learner cores (actor/actor.h, learner/learner.h), and the
+// three of actor -> replay -> learner -> weights -> actor in one process.
+#include <gtest/gtest.h>
+
+#include "cluster_fixture.h"
+#include "flatslide/replay_service.h"
+#include "flatslide/weights_codec.h"
+
+namespace flatslide {
+namespace {
+
+using namespace testing_support;
+
+ActorConfig fixed_actor(uint32_t id) {
+  ActorConfig c;
+  c.id = id;
+  c.curriculum = false;
+  c.objects = 2;
+  c.targets = 1;
+  c.publish_every_transitions = 4;
+  return c;
+}
+
+TEST(ActorCoreTest, EpisodesBecomeNumberedBatchesAndResults) {
+  ActorCore actor(world(), fixed_actor(3), small_actor_model(), /*incarnation=*/42);
+  int results = 0, transitions = 0;
+  uint64_t expected_seq = 0;
+  while (results < 3) {
+    actor.step();
+    protocol::TransitionBatch b;
+    while (actor.take_batch(b)) {
+      EXPECT_EQ(b.actor_id, 3u);
+      EXPECT_EQ(b.incarnation, 42u);
+      EXPECT_EQ(b.sequence, expected_seq++);
+      EXPECT_LE(b.transitions.size(), 4u);
+      EXPECT_EQ(protocol::validate(b), "");
+      transitions += int(b.transitions.size());
+    }
+    protocol::EpisodeResult r;
+    while (actor.take_episode(r)) {
+      EXPECT_EQ(r.objects, 2);
+      EXPECT_EQ(r.weights_version, 0u);  // random policy before any weights
+      EXPECT_EQ(protocol::validate(r), "");
+      ++results;
+    }
+  }
+  EXPECT_EQ(transitions, actor.env_steps());  // n-step windows: one per step
+}
+
+TEST(ActorCoreTest, MismatchedWeightsAreRefusedAndTheOldOnesKept) {
+  LearnerModel other = small_learner_model();
+  other.agent.actor.encoder = {16, 16};
+  LearnerCore learner(world(), {}, other, fresh_dir("flatslide_mismatch"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  std::string error;
+  EXPECT_FALSE(actor.set_weights(learner.next_weights(), &error));
+  EXPECT_NE(error.find("architecture"), std::string::npos) << error;
+  EXPECT_EQ(actor.weights_version(), 0u);
+}
+
+TEST(ActorCoreTest, ACorruptedBlobIsRefused) {
+  LearnerCore learner(world(), {}, small_learner_model(), fresh_dir("flatslide_corrupt"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  protocol::WeightsPacket p = learner.next_weights();
+  p.blob[p.blob.size() / 2] ^= 0x5a;
+  std::string error;
+  EXPECT_FALSE(actor.set_weights(p, &error));
+  EXPECT_NE(error.find("checksum"), std::string::npos) << error;
+}
+
+TEST(ActorCoreTest, TheCurriculumBroadcastDecidesObjectCounts) {
+  ActorConfig c = fixed_actor(0);
+  c.curriculum = true;
+  c.demo_starts = false;
+  ActorCore actor(world(), c, small_actor_model(), 1);
+  protocol::CurriculumBroadcast b;
+  b.version = 5;
+  b.state.mu = 4;
+  b.state.epsilon = 0.1;
+  b.state.delta = 0.1;
+  std::string error;
+  ASSERT_TRUE(actor.set_curriculum(b, &error)) << error;
+  protocol::EpisodeResult r;
+  int seen = 0;
+  while (seen < 2) {
+    actor.step();
+    while (actor.take_episode(r)) {
+      EXPECT_GE(r.objects, 3);  // N_t(4, 0.3) floored: 3 or 4 (max_objects 4)
+      EXPECT_LE(r.objects, 4);
+      EXPECT_EQ(r.curriculum_version, 5u);
+      ++seen;
+    }
+  }
+  b.state.mu = 7;  // outside this actor's [2, 4]
+  EXPECT_FALSE(actor.set_curriculum(b, &error));
+}
+
+TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
+  LearnerConfig c;
+  c.publish_every_updates = 3;
+  c.batch_size = 8;
+  LearnerCore learner(world(), c, small_learner_model(), fresh_dir("flatslide_learner_k"));
+  EXPECT_TRUE(learner.weights_due());
+  EXPECT_EQ(learner.next_weights().version, 1u);
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  std::vector<Transition> batch;
+  protocol::TransitionBatch b;
+  while (batch.size() < 8) {
+    actor.step();
+    while (actor.take_batch(b)) batch.insert(batch.end(), b.transitions.begin(), b.transitions.end());
+  }
+  batch.resize(8);
+  int published = 0;
+  for (int i = 0; i < 9; ++i) {
+    learner.train(batch);
+    if (learner.weights_due()) {
+      learner.next_weights();
+      ++published;
+    }
+  }
+  EXPECT_EQ(published, 3);  // after updates 3, 6, 9
+}
+
+TEST(LearnerCoreTest, DemoStartEpisodesDoNotMoveTheCurriculum) {
+  LearnerModel m = small_learner_model();
+  m.curriculum.window = 4;
+  LearnerCore learner(world(), {}, m, fresh_dir("flatslide_learner_demo"));
+  protocol::EpisodeResult r;
+  r.objects = 2;
+  r.targets = 1;
+  r.success = true;
+  r.end = "success";
+  r.from_demo_state = true;
+  for (int i = 0; i < 8; ++i) learner.on_episode(r);
+  EXPECT_EQ(learner.curriculum_mu(), 2);
+  r.from_demo_state = false;
+  for (int i = 0; i < 4; ++i) learner.on_episode(r);
+  EXPECT_EQ(learner.curriculum_mu(), 3);
+  EXPECT_TRUE(learner.curriculum_due());
+  EXPECT_EQ(learner.next_curriculum().state.mu, 3);
+  EXPECT_FALSE(learner.curriculum_due());
+}
+
+TEST(LearnerCoreTest, ACheckpointRestoresWeightsCountersAndCurriculum) {
+  const auto dir = fresh_dir("flatslide_learner_ckpt");
+  LearnerModel m = small_learner_model();
+  m.curriculum.window = 2;
+  LearnerCore a(world(), {}, m, dir / "a");
+  protocol::EpisodeResult r;
+  r.objects = 2;
+  r.success = true;
+  r.end = "success";
+  r.actions = 3;
+  for (int i = 0; i < 2; ++i) a.on_episode(r);
+  a.save(dir / "checkpoint");
+  LearnerCore b(world(), {}, m, dir / "b");
+  b.load(dir / "checkpoint");
+  EXPECT_EQ(b.counters().episodes, 2);
+  EXPECT_EQ(b.counters().env_steps, 6);
+  EXPECT_EQ(b.curriculum_mu(), a.curriculum_mu());
+  EXPECT_EQ(b.next_weights().blob, a.next_weights().blob);
+}
+
+// actor -> replay -> learner -> weights -> actor, all in this process.
+TEST(PipelineTest, TrainingAdvancesAndWeightsReachTheActor) {
+  ReplayConfig rc;
+  rc.min_size_to_sample = 20;
+  rc.samples_per_insert = 8;
+  rc.samples_per_insert_tolerance = 64;
+  ReplayService replay(rc, {});
+  LearnerConfig lc;
+  lc.batch_size = 8;
+  lc.publish_every_updates = 5;
+  lc.curriculum = false;
+  LearnerCore learner(world(), lc, small_learner_model(), fresh_dir("flatslide_pipeline"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  uint64_t request = 0;
+  for (int step = 0; step < 120; ++step) {
+    actor.step();
+    protocol::TransitionBatch b;
+    while (actor.take_batch(b)) replay.receive(b);
+    protocol::EpisodeResult r;
+    while (actor.take_episode(r)) learner.on_episode(r);
+    replay.drain();
+    const auto reply = replay.sample({0, ++request, 8});
+    if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions);
+    if (learner.weights_due()) {
+      std::string error;
+      ASSERT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;
+    }
+  }
+  EXPECT_GT(learner.counters().updates, 50);
+  EXPECT_GT(actor.weights_version(), 5u);
+  EXPECT_GT(learner.counters().episodes, 5);
+  EXPECT_EQ(replay.figures().lost_batches, 0u);
+}
+
+}  // namespace
+}  // namespace flatslide

@@ -1,0 +1,44 @@
+// Shared set-up of the distributed cores' tests: the default world and a
+// small, fast learner model (networks narrow, masks small).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "flatslide/actor.h"
+#include "flatslide/app_config.h"
+#include "flatslide/learner.h"
+
+namespace flatslide::testing_support {
+
+inline AppConfig world() { return load_app_config(default_app_config_path()); }
+
+inline OursConfig small_agent() {
+  OursConfig c;
+  c.actor = {{32, 32}, {32}, false};
+  c.critic = {{32, 32}, {32}, false};
+  return c;
+}
+
+inline ActorModel small_actor_model() {
+  ActorModel m;
+  m.agent = small_agent();
+  m.replay.n_step = 2;
+  m.curriculum.max_objects = 4;
+  return m;
+}
+
+inline LearnerModel small_learner_model() {
+  LearnerModel m;
+  m.agent = small_agent();
+  m.curriculum.max_objects = 4;
+  return m;
+}
+
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+}  // namespace flatslide::testing_support

@@ -1,0 +1,50 @@
+// The evaluator's core (evaluator/evaluator.h).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "cluster_fixture.h"
+#include "flatslide/evaluator.h"
+
+namespace flatslide {
+namespace {
+
+using namespace testing_support;
+
+TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
+  const auto dir = fresh_dir("flatslide_evaluator");
+  EvaluatorConfig c;
+  c.every_versions = 2;
+  c.suites = {"r3", "c3"};
+  c.episodes_per_suite = 2;
+  LearnerCore learner(world(), {}, small_learner_model(), dir / "learner");
+  EvaluatorCore eval(world(), c, small_agent(), ObservationConfig{}, dir);
+  std::string error;
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error)) << error;  // v1: due
+  EXPECT_TRUE(eval.busy());
+  const auto r3 = eval.run_next();
+  ASSERT_TRUE(r3.has_value());
+  EXPECT_EQ(r3->suite, "r3");
+  EXPECT_EQ(r3->episodes, 2);
+  EXPECT_EQ(r3->weights_version, 1u);
+  EXPECT_EQ(protocol::validate(*r3), "");
+  ASSERT_TRUE(eval.run_next().has_value());
+  EXPECT_FALSE(eval.busy());
+  EXPECT_EQ(eval.last_evaluated_version(), 1u);
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v2: not due
+  EXPECT_FALSE(eval.busy());
+  std::ifstream in(dir / "evals.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  EXPECT_EQ(lines, 2);
+}
+
+TEST(EvaluatorCoreTest, AMissingSuiteIsAClearError) {
+  EvaluatorConfig c;
+  c.suites = {"no_such_suite"};
+  EXPECT_ANY_THROW(EvaluatorCore(world(), c, small_agent(), ObservationConfig{},
+                                 fresh_dir("flatslide_eval_missing")));
+}
+
+}  // namespace
+}  // namespace flatslide
