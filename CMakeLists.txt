@@ -54,7 +54,7 @@ set(components
     idl common/geometry common/scene common/config common/task common/sim
     common/masks common/nn common/env common/scenegen common/render common/expert
     common/replay common/algo common/trainer common/curriculum common/protocol common/transport
-    common/weights actor replay learner evaluator tools bench)
+    common/weights actor replay learner evaluator common/cluster tools bench)
 if(FLATSLIDE_ONLY)
   set(components ${FLATSLIDE_ONLY})
 endif()

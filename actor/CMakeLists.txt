@@ -5,3 +5,9 @@ add_library(flatslide_actor src/actor.cc)
 target_include_directories(flatslide_actor PUBLIC include)
 target_link_libraries(flatslide_actor PUBLIC flatslide_algo flatslide_protocol flatslide_config
   flatslide_curriculum PRIVATE flatslide_weights flatslide_scenegen flatslide_warnings)
+
+if(TARGET flatslide_transport)
+  add_executable(actor src/main.cc)
+  target_link_libraries(actor PRIVATE flatslide_cluster flatslide_warnings)
+  flatslide_help_test(actor)
+endif()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs benchmark NAME (builds first). The last line of its output is one JSON
 # object with its figures. Extra arguments go to the benchmark.
-#   deploy/bench.sh sim | expert | masks | learner ...   deploy/bench.sh --list
+#   deploy/bench.sh sim | expert | masks | learner | transport ...   deploy/bench.sh --list
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)

@@ -4,3 +4,9 @@ add_library(flatslide_evaluator src/evaluator.cc)
 target_include_directories(flatslide_evaluator PUBLIC include)
 target_link_libraries(flatslide_evaluator PUBLIC flatslide_algo flatslide_protocol flatslide_config
   PRIVATE flatslide_weights flatslide_warnings)
+
+if(TARGET flatslide_transport)
+  add_executable(evaluator src/main.cc)
+  target_link_libraries(evaluator PRIVATE flatslide_cluster flatslide_warnings)
+  flatslide_help_test(evaluator)
+endif()

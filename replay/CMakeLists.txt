@@ -6,3 +6,10 @@ target_include_directories(flatslide_replay_service PUBLIC include)
 target_link_libraries(flatslide_replay_service PUBLIC flatslide_replay flatslide_protocol
   flatslide_config flatslide_curriculum
   PRIVATE flatslide_expert flatslide_scenegen flatslide_warnings)
+
+if(TARGET flatslide_transport)
+  find_package(Threads REQUIRED)
+  add_executable(replay src/main.cc)
+  target_link_libraries(replay PRIVATE flatslide_cluster Threads::Threads flatslide_warnings)
+  flatslide_help_test(replay)
+endif()

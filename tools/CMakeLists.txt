@@ -35,6 +35,14 @@ flatslide_help_test(plot_metrics)
 # evaluate: a trained agent (checkpoint) or the expert on the suites.
 if(TARGET flatslide_algo)
   add_executable(evaluate evaluate.cc)
-  target_link_libraries(evaluate PRIVATE flatslide_algo flatslide_config flatslide_warnings)
+  target_link_libraries(evaluate PRIVATE flatslide_trainer flatslide_algo flatslide_config
+    flatslide_warnings)
   flatslide_help_test(evaluate)
+endif()
+
+# monitor: the distributed run's progress line (status and eval topics).
+if(TARGET flatslide_cluster)
+  add_executable(monitor monitor.cc)
+  target_link_libraries(monitor PRIVATE flatslide_cluster flatslide_warnings)
+  flatslide_help_test(monitor)
 endif()

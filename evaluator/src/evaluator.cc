@@ -70,7 +70,7 @@ EvaluatorCore::~EvaluatorCore() = default;
 
 bool EvaluatorCore::offer(const protocol::WeightsPacket& packet, std::string* error) {
   Impl& s = *impl_;
-  const bool due = (packet.version - 1) % uint64_t(s.config.every_versions) == 0;
+  const bool due = packet.version % uint64_t(s.config.every_versions) == 0;
   if (!due || packet.version <= s.round_version || packet.version <= s.last_done) return true;
   try {
     unpack_weights(packet, s.agent);

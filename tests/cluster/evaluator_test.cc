@@ -20,18 +20,20 @@ TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
   LearnerCore learner(world(), {}, small_learner_model(), dir / "learner");
   EvaluatorCore eval(world(), c, small_agent(), ObservationConfig{}, dir);
   std::string error;
-  ASSERT_TRUE(eval.offer(learner.next_weights(), &error)) << error;  // v1: due
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error)) << error;  // v1: not due
+  EXPECT_FALSE(eval.busy());
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error)) << error;  // v2: due
   EXPECT_TRUE(eval.busy());
   const auto r3 = eval.run_next();
   ASSERT_TRUE(r3.has_value());
   EXPECT_EQ(r3->suite, "r3");
   EXPECT_EQ(r3->episodes, 2);
-  EXPECT_EQ(r3->weights_version, 1u);
+  EXPECT_EQ(r3->weights_version, 2u);
   EXPECT_EQ(protocol::validate(*r3), "");
   ASSERT_TRUE(eval.run_next().has_value());
   EXPECT_FALSE(eval.busy());
-  EXPECT_EQ(eval.last_evaluated_version(), 1u);
-  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v2: not due
+  EXPECT_EQ(eval.last_evaluated_version(), 2u);
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v3: not due
   EXPECT_FALSE(eval.busy());
   std::ifstream in(dir / "evals.jsonl");
   int lines = 0;

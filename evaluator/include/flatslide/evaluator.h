@@ -1,8 +1,9 @@
 // The evaluator's core: scores the live policy (the weights topic's latest
 // packet) greedily on fixed scene suites, every `every_versions` weight
-// versions, one suite per call so the process keeps answering its
-// heartbeat in between. Plain C++: evaluator/src/main.cc moves its
-// messages over DDS; tests call it directly. Not thread-safe.
+// versions (E, 2E, ...: version 1 is the untrained initialisation), one
+// suite per call so the process keeps answering its heartbeat in between.
+// Plain C++: evaluator/src/main.cc moves its messages over DDS; tests call
+// it directly. Not thread-safe.
 //
 // Results also go to <out_dir>/evals.jsonl, one line per suite run with the
 // weight version they belong to.
@@ -23,7 +24,7 @@
 namespace flatslide {
 
 struct EvaluatorConfig {
-  int every_versions = 20;             // E: evaluate weights versions 1, 1 + E, 1 + 2E, ...
+  int every_versions = 20;             // E: evaluate weight versions E, 2E, 3E, ...
   std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};  // names in suites_dir
   std::string suites_dir = "deploy/suites";  // relative to the repository root unless absolute
   int episodes_per_suite = 20;         // the suite's first scenes (0: every scene)

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "flatslide/app_config.h"
@@ -19,6 +20,23 @@ struct DemonstrationSummary {
   int episodes = 0;
   int successes = 0;
   std::size_t transitions = 0;
+};
+
+// Records the demonstrations one episode at a time, so a service can
+// interleave them with its other work.
+class DemonstrationRecorder {
+ public:
+  DemonstrationRecorder(const AppConfig& app, const CurriculumConfig& curriculum, int episodes,
+                        int n_step, double gamma, uint64_t seed);
+  ~DemonstrationRecorder();
+  bool done() const;
+  // The next episode's transitions (empty when done()).
+  std::vector<Transition> next();
+  const DemonstrationSummary& summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 // `episodes` demonstrations, scene i from derive_seed(seed, i).

@@ -1,0 +1,67 @@
+// Untyped DDS endpoints: a DataWriter or DataReader of one topic, created
+// from the XML profile "<kind>_writer" / "<kind>_reader", with one scratch
+// sample of the IDL type for conversions. Internal to flatslide_transport.
+#pragma once
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "participant.h"
+
+namespace flatslide::transport::detail {
+
+class WriterCore {
+ public:
+  // Throws std::runtime_error when the profile is missing or DDS refuses.
+  WriterCore(std::shared_ptr<Participant> participant, const std::string& topic,
+             eprosima::fastdds::dds::TopicDataType* type, const std::string& profile);
+  ~WriterCore();
+  WriterCore(const WriterCore&) = delete;
+  WriterCore& operator=(const WriterCore&) = delete;
+
+  // Publishes the IDL sample; retries a few times on TIMEOUT (a full
+  // history). Empty on success, else what DDS said.
+  std::string write(void* sample);
+  int matched() const;
+  void* scratch() const { return scratch_; }
+  const std::string& topic() const { return topic_name_; }
+
+ private:
+  std::shared_ptr<Participant> participant_;
+  eprosima::fastdds::dds::TopicDataType* type_;  // owned by the participant's TypeSupport
+  eprosima::fastdds::dds::Topic* topic_ = nullptr;
+  eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
+  void* scratch_ = nullptr;
+  std::string topic_name_;
+};
+
+class ReaderCore {
+ public:
+  ReaderCore(std::shared_ptr<Participant> participant, const std::string& topic,
+             eprosima::fastdds::dds::TopicDataType* type, const std::string& profile);
+  ~ReaderCore();
+  ReaderCore(const ReaderCore&) = delete;
+  ReaderCore& operator=(const ReaderCore&) = delete;
+
+  // Takes the next sample with data into scratch(); false when none waits.
+  bool take();
+  bool wait(std::chrono::milliseconds timeout);
+  int matched() const;
+  int alive_writers() const;
+  void* scratch() const { return scratch_; }
+  const std::string& topic() const { return topic_name_; }
+
+ private:
+  std::shared_ptr<Participant> participant_;
+  eprosima::fastdds::dds::TopicDataType* type_;
+  eprosima::fastdds::dds::Topic* topic_ = nullptr;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  void* scratch_ = nullptr;
+  std::string topic_name_;
+};
+
+}  // namespace flatslide::transport::detail

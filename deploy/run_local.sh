@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Trains on one machine: the replay service, the learner, N actors and the
+# evaluator as separate processes talking over DDS, with the default config
+# (deploy/config/{default,train,cluster}.yaml). Shows one progress line;
+# each process logs to RUN_DIR/logs/NAME.log. Ctrl-C (or --duration) stops
+# everything cleanly: the learner writes a final checkpoint and the replay
+# its snapshot. A process that dies is restarted with --resume (it rejoins
+# from the last checkpoint/snapshot; the loss is logged).
+#
+#   deploy/run_local.sh --actors 2 [--resume] [--run-dir DIR] [--domain N]
+#                       [--duration SECONDS] [--no-evaluator] [--no-build]
+#                       [--config F] [--train-config F] [--cluster-config F]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
+
+actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 cfg=()
+usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --actors) actors=$2; shift 2 ;;
+    --resume) resume=--resume; shift ;;
+    --run-dir) run_dir=$2; shift 2 ;;
+    --domain) domain=$2; shift 2 ;;
+    --duration) duration=$2; shift 2 ;;
+    --no-evaluator) evaluator=0; shift ;;
+    --no-build) build=0; shift ;;
+    --config|--train-config|--cluster-config) cfg+=("$1" "$2"); shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "run_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$actors" in ''|*[!0-9]*) echo "run_local.sh: --actors needs a number" >&2; exit 2 ;; esac
+[ "$build" = 1 ] && "$here/setup.sh" >/dev/null
+cd "$root"
+run_dir=${run_dir:-$(sed -n 's/^run_dir: *"\{0,1\}\([^"#]*\)"\{0,1\}.*/\1/p' deploy/config/cluster.yaml | head -n1)}
+run_dir=${run_dir:-runs/cluster}
+mkdir -p "$run_dir/logs"
+common=("${cfg[@]}" --run-dir "$run_dir")
+[ -n "$domain" ] && common+=(--domain "$domain")
+# Eigen and OpenMP: one thread per process (2 cores are shared by all).
+export OMP_NUM_THREADS=1
+
+declare -A pid cmd started fast_failures
+start() {  # start NAME COMMAND...
+  local name=$1; shift
+  cmd[$name]="$*"
+  started[$name]=$(date +%s)
+  "$@" "${common[@]}" >>"$run_dir/logs/$name.log" 2>&1 &
+  pid[$name]=$!
+}
+start replay "$build_dir/replay/replay" $resume
+start learner "$build_dir/learner/learner" $resume
+for ((i = 0; i < actors; i++)); do start "actor$i" "$build_dir/actor/actor" --id "$i"; done
+[ "$evaluator" = 1 ] && start evaluator nice -n 10 "$build_dir/evaluator/evaluator"
+"$build_dir/tools/monitor" "${common[@]}" 2> >(tee -a "$run_dir/logs/monitor.log" >&2) &
+monitor=$!
+echo "run_local.sh: $actors actors, run dir $run_dir, logs in $run_dir/logs (Ctrl-C stops)" >&2
+
+stopping=0
+stop_all() {
+  stopping=1
+  echo >&2
+  echo "run_local.sh: stopping (final checkpoint and replay snapshot)" >&2
+  kill -INT "${pid[learner]}" 2>/dev/null || true
+  wait "${pid[learner]}" 2>/dev/null || true
+  for name in "${!pid[@]}"; do kill -INT "${pid[$name]}" 2>/dev/null || true; done
+  for name in "${!pid[@]}"; do wait "${pid[$name]}" 2>/dev/null || true; done
+  kill -INT "$monitor" 2>/dev/null || true
+  wait "$monitor" 2>/dev/null || true
+  echo "run_local.sh: stopped; checkpoint in $run_dir/checkpoint, replay snapshot in $run_dir/replay" >&2
+}
+trap 'stop_all; exit 0' INT TERM
+
+began=$(date +%s)
+while true; do
+  sleep 1
+  for name in "${!pid[@]}"; do
+    if ! kill -0 "${pid[$name]}" 2>/dev/null; then
+      status=0; wait "${pid[$name]}" || status=$?
+      [ "$stopping" = 1 ] && continue
+      if [ $(( $(date +%s) - ${started[$name]} )) -lt 10 ]; then
+        fast_failures[$name]=$(( ${fast_failures[$name]:-0} + 1 ))
+      else
+        fast_failures[$name]=0
+      fi
+      if [ "${fast_failures[$name]}" -ge 3 ]; then
+        echo "run_local.sh: $name failed 3 times within 10 s of starting; giving up. Its log:" >&2
+        tail -n 5 "$run_dir/logs/$name.log" >&2
+        unset "pid[$name]"
+        stop_all
+        exit 1
+      fi
+      echo "$(date -u '+%F %T') run_local.sh: $name exited with status $status; restarting with --resume" \
+        | tee -a "$run_dir/logs/$name.log" >&2
+      # shellcheck disable=SC2086
+      start "$name" ${cmd[$name]/ --resume/} $([ "$name" = replay ] || [ "$name" = learner ] && echo --resume)
+    fi
+  done
+  if [ "$duration" -gt 0 ] && [ $(( $(date +%s) - began )) -ge "$duration" ]; then
+    stop_all
+    exit 0
+  fi
+done

@@ -1,0 +1,98 @@
+// evaluator: scores the live policy (the weights topic) on fixed scene
+// suites every E weight versions. See --help.
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "flatslide/cluster_config.h"
+#include "flatslide/process.h"
+
+namespace flatslide {
+namespace {
+
+struct EvaluatorProcess {
+  ClusterSettings s;
+  std::string who = "evaluator";
+  uint64_t incarnation = new_incarnation();
+  transport::Node node;
+  EvaluatorCore core;
+  transport::Reader<protocol::WeightsPacket> weights;
+  transport::Writer<protocol::EvalReport> evals;
+  Heartbeat heartbeat;
+  uint64_t latest_version = 0;
+  protocol::EvalReport last;
+
+  explicit EvaluatorProcess(ClusterSettings settings)
+      : s(std::move(settings)), node(s.cluster.transport, who),
+        core(s.app, s.cluster.evaluator, s.train.agent, s.train.observation, s.cluster.run_dir),
+        weights(node.weights_reader()), evals(node.eval_writer()),
+        heartbeat(node, "evaluator", 0, incarnation, s.cluster.status_period) {}
+
+  void poll() {
+    protocol::WeightsPacket w;
+    while (weights.take(w)) {
+      latest_version = w.version;
+      std::string error;
+      if (!core.offer(w, &error)) log_line(who, "refused weights v" + std::to_string(w.version) +
+                                                    ": " + error);
+    }
+  }
+
+  void beat() {
+    if (!heartbeat.due()) return;
+    heartbeat.send({{"latest_version", double(latest_version)},
+                    {"evaluated_version", double(core.last_evaluated_version())},
+                    {"busy", core.busy() ? 1.0 : 0.0}},
+                   core.busy() ? "evaluating" : "");
+  }
+
+  int run() {
+    log_line(who, "waiting for weights (every " +
+                      std::to_string(s.cluster.evaluator.every_versions) + " versions)");
+    while (!stop_requested()) {
+      poll();
+      if (auto r = core.run_next()) {
+        evals.write(*r);
+        char line[200];
+        std::snprintf(line, sizeof line, "v%llu %s: success %.0f%%, %.2f actions, %d falls",
+                      (unsigned long long)r->weights_version, r->suite.c_str(),
+                      100 * r->success_rate, r->mean_actions, r->falls);
+        log_line(who, line);
+      } else {
+        weights.wait(std::chrono::milliseconds(200));
+      }
+      beat();
+    }
+    return 0;
+  }
+};
+
+void help() {
+  std::printf(
+      "usage: evaluator [options]\n\n"
+      "Scores the live policy greedily on the configured suites (evaluator.suites,\n"
+      "evaluator.episodes_per_suite scenes each) every evaluator.every_versions\n"
+      "weight versions; writes RUN_DIR/evals.jsonl and publishes each result.\n\n%s\n",
+      process_args_help().c_str());
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  using namespace flatslide;
+  ProcessArgs a;
+  if (!parse_process_args("evaluator", argc, argv, a)) return 2;
+  if (a.help) {
+    help();
+    return 0;
+  }
+  try {
+    install_stop_handlers();
+    EvaluatorProcess p(load_process_settings(a));
+    return p.run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "evaluator: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,192 @@
+// learner: the learner process. Requests batches from the replay service,
+// updates the networks, publishes weights and the curriculum, checkpoints.
+// See --help.
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "flatslide/cluster_config.h"
+#include "flatslide/process.h"
+
+namespace flatslide {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kRequestTimeout = 2.0;   // s before a request is sent again
+constexpr double kRetryBackoff = 0.02;    // s after a "retry"/"not ready" reply
+
+struct LearnerProcess {
+  ClusterSettings s;
+  uint32_t id;
+  std::string who;
+  uint64_t incarnation = new_incarnation();
+  std::filesystem::path run_dir, checkpoint_dir;
+  transport::Node node;
+  LearnerCore core;
+  transport::Writer<protocol::SampleRequest> requests;
+  transport::Reader<protocol::SampleReply> replies;
+  transport::Writer<protocol::WeightsPacket> weights;
+  transport::Writer<protocol::CurriculumBroadcast> curriculum;
+  transport::Writer<protocol::Command> commands;
+  transport::Reader<protocol::EpisodeResult> episodes;
+  transport::Reader<protocol::EvalReport> evals;
+  Heartbeat heartbeat;
+  uint64_t request_id = 0;
+  bool outstanding = false;
+  Clock::time_point sent = Clock::now(), not_before = Clock::now();
+  Clock::time_point start = Clock::now();
+  int64_t updates_at_start = 0, timeouts = 0, retries = 0;
+  protocol::ReplayFigures replay;
+  std::string note;
+
+  LearnerProcess(ClusterSettings settings, uint32_t learner_id)
+      : s(std::move(settings)), id(learner_id), who("learner" + std::to_string(id)), run_dir(s.cluster.run_dir),
+        checkpoint_dir(run_dir / "checkpoint"), node(s.cluster.transport, who),
+        core(s.app, learner_config(id), model(), run_dir), requests(node.sample_request_writer()),
+        replies(node.sample_reply_reader(id)), weights(node.weights_writer()),
+        curriculum(node.curriculum_writer()), commands(node.command_writer()),
+        episodes(node.episodes_reader()), evals(node.eval_reader()),
+        heartbeat(node, "learner", id, incarnation, s.cluster.status_period) {}
+
+  LearnerConfig learner_config(uint32_t learner_id) const {
+    LearnerConfig c = s.cluster.learner;
+    c.id = learner_id;
+    return c;
+  }
+  LearnerModel model() const {
+    return {s.train.agent, s.train.observation, s.train.trainer.curriculum_config};
+  }
+
+  void checkpoint(const std::string& why) {
+    core.save(checkpoint_dir);
+    protocol::Command c;
+    c.kind = protocol::Command::Kind::kCheckpoint;
+    c.id = static_cast<uint64_t>(core.counters().updates) + 1;
+    c.directory = (run_dir / "replay").string();
+    commands.write(c);
+    log_line(who, "checkpoint at update " + std::to_string(core.counters().updates) + " (" +
+                      why + "), replay asked to snapshot");
+  }
+
+  void request() {
+    const auto now = Clock::now();
+    if (outstanding && seconds_since(sent) < kRequestTimeout) return;
+    if (outstanding) {
+      ++timeouts;
+      note = "replay silent: request " + std::to_string(request_id) + " timed out";
+    }
+    if (now < not_before) return;
+    protocol::SampleRequest q;
+    q.learner_id = id;
+    q.request_id = ++request_id;
+    q.batch_size = static_cast<uint32_t>(s.cluster.learner.batch_size);
+    outstanding = requests.write(q);
+    sent = now;
+  }
+
+  void take_replies() {
+    protocol::SampleReply r;
+    if (!replies.wait(std::chrono::milliseconds(outstanding ? 20 : 1))) return;
+    while (replies.take(r)) {
+      if (r.request_id != request_id) continue;  // a late answer to a resent request
+      outstanding = false;
+      replay = r.figures;
+      note.clear();
+      if (r.status == protocol::SampleStatus::kOk) {
+        core.train(r.transitions);
+      } else {
+        ++retries;
+        not_before = Clock::now() + std::chrono::milliseconds(int(kRetryBackoff * 1000));
+      }
+    }
+  }
+
+  void take_reports() {
+    protocol::EpisodeResult e;
+    while (episodes.take(e)) core.on_episode(e);
+    protocol::EvalReport v;
+    while (evals.take(v)) core.on_eval(v);
+  }
+
+  void publish() {
+    if (core.weights_due()) weights.write(core.next_weights());
+    if (core.curriculum_due()) curriculum.write(core.next_curriculum());
+    if (core.checkpoint_due()) checkpoint("every " +
+                                          std::to_string(s.cluster.learner.checkpoint_every_updates) +
+                                          " updates");
+  }
+
+  void beat() {
+    if (!heartbeat.due()) return;
+    const LearnerCounters& c = core.counters();
+    const double rate = double(c.updates - updates_at_start) / std::max(1e-9, seconds_since(start));
+    std::vector<std::pair<std::string, double>> v = {
+        {"updates", double(c.updates)},       {"updates_per_s", rate},
+        {"episodes", double(c.episodes)},     {"env_steps", double(c.env_steps)},
+        {"weights_version", double(c.weights_version)},
+        {"mu", double(core.curriculum_mu())}, {"critic_loss", core.last_update().critic_loss},
+        {"q_mean", core.last_update().q_mean}, {"request_timeouts", double(timeouts)},
+        {"rejected_messages", double(replies.rejected() + episodes.rejected())}};
+    for (int n = 1; n <= 9; ++n) {
+      const double r = core.recent_success(n);
+      if (r >= 0) v.push_back({"success_n" + std::to_string(n), r});
+    }
+    heartbeat.send(std::move(v), note);
+  }
+
+  int run(bool resume) {
+    if (resume && (std::filesystem::exists(checkpoint_dir / "learner.txt") ||
+                   std::filesystem::exists(checkpoint_dir.string() + ".old"))) {
+      core.load(checkpoint_dir);
+      log_line(who, "resumed " + checkpoint_dir.string() + " at update " +
+                        std::to_string(core.counters().updates) + ", weights v" +
+                        std::to_string(core.counters().weights_version));
+      weights.write(core.next_weights());
+    } else if (resume) {
+      log_line(who, "no checkpoint in " + checkpoint_dir.string() + ": starting fresh");
+    }
+    updates_at_start = core.counters().updates;
+    log_line(who, "learning (incarnation " + std::to_string(incarnation) + ")");
+    while (!stop_requested() && !core.done()) {
+      request();
+      take_replies();
+      take_reports();
+      publish();
+      beat();
+    }
+    checkpoint(core.done() ? "max_updates reached" : "stop");
+    return 0;
+  }
+};
+
+void help() {
+  std::printf(
+      "usage: learner [options]\n\n"
+      "The learner: requests minibatches from the replay service, updates the\n"
+      "paper's networks (TD3, weight sharing), publishes weights every K updates\n"
+      "and the curriculum state, writes RUN_DIR/metrics.jsonl and checkpoints to\n"
+      "RUN_DIR/checkpoint (asking the replay to snapshot with it); --resume\n"
+      "continues from it.\n\n%s\n",
+      process_args_help().c_str());
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  using namespace flatslide;
+  ProcessArgs a;
+  if (!parse_process_args("learner", argc, argv, a)) return 2;
+  if (a.help) {
+    help();
+    return 0;
+  }
+  try {
+    install_stop_handlers();
+    LearnerProcess p(load_process_settings(a), a.id);
+    return p.run(a.resume);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "learner: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,214 @@
+// replay: the replay service process. Holds the train and demo buffers,
+// answers the learner's sample requests, writes snapshots when the learner
+// checkpoints and on stop. See --help.
+#include <cstdio>
+#include <filesystem>
+#include <atomic>
+#include <map>
+#include <mutex>
+#include <utility>
+#include <memory>
+#include <thread>
+
+#include "flatslide/cluster_config.h"
+#include "flatslide/demonstrations.h"
+#include "flatslide/process.h"
+
+namespace flatslide {
+namespace {
+
+// Records the expert demonstrations on a thread of its own (the expert's
+// look-ahead takes about half a second per episode, too long to block the
+// sample replies), handing finished episodes over under a mutex. Stopping
+// waits for the episode under way.
+class DemonstrationThread {
+ public:
+  explicit DemonstrationThread(std::unique_ptr<DemonstrationRecorder> recorder)
+      : recorder_(std::move(recorder)), thread_([this] { work(); }) {}
+  ~DemonstrationThread() {
+    stop_ = true;
+    thread_.join();
+  }
+  std::vector<Transition> take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(ready_, {});
+  }
+  bool done() const { return finished_; }
+  DemonstrationSummary summary() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return summary_;
+  }
+
+ private:
+  void work() {
+    while (!stop_ && !recorder_->done()) {
+      std::vector<Transition> episode = recorder_->next();
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (Transition& t : episode) ready_.push_back(std::move(t));
+      summary_ = recorder_->summary();
+    }
+    finished_ = true;
+  }
+  std::unique_ptr<DemonstrationRecorder> recorder_;
+  std::mutex mutex_;
+  std::vector<Transition> ready_;
+  DemonstrationSummary summary_;
+  std::atomic<bool> stop_{false}, finished_{false};
+  std::thread thread_;  // last: starts after the members it uses
+};
+
+struct ReplayProcess {
+  ClusterSettings s;
+  std::string who = "replay";
+  uint64_t incarnation = new_incarnation();
+  std::filesystem::path snapshot_dir;
+  transport::Node node;
+  ReplayService service;
+  transport::Reader<protocol::TransitionBatch> transitions;
+  transport::Reader<protocol::SampleRequest> requests;
+  transport::Reader<protocol::Command> commands;
+  std::map<uint32_t, transport::Writer<protocol::SampleReply>> replies;  // per learner
+  Heartbeat heartbeat;
+  std::unique_ptr<DemonstrationThread> demos;  // while demonstrations are being recorded
+  uint64_t requests_served = 0, last_command = 0;
+
+  explicit ReplayProcess(ClusterSettings settings)
+      : s(std::move(settings)), snapshot_dir(std::filesystem::path(s.cluster.run_dir) / "replay"),
+        node(s.cluster.transport, who), service(s.replay, s.cluster.replay.service),
+        transitions(node.transitions_reader()), requests(node.sample_request_reader()),
+        commands(node.command_reader()),
+        heartbeat(node, "replay", 0, incarnation, s.cluster.status_period) {}
+
+  void start(bool resume) {
+    if (resume && (std::filesystem::exists(snapshot_dir / "service.txt") ||
+                   std::filesystem::exists(snapshot_dir.string() + ".old"))) {
+      service.load(snapshot_dir);
+      const auto f = service.figures();
+      log_line(who, "resumed the snapshot in " + snapshot_dir.string() + ": " +
+                        std::to_string(f.train_size) + " train, " + std::to_string(f.demo_size) +
+                        " demo transitions, " + std::to_string(f.inserts) + " inserts, " +
+                        std::to_string(f.samples) + " samples so far");
+      return;
+    }
+    if (resume) log_line(who, "no snapshot in " + snapshot_dir.string() + ": starting fresh");
+    const int n = s.cluster.replay.demo_episodes;
+    if (n <= 0) return;
+    log_line(who, "recording " + std::to_string(n) +
+                      " expert demonstrations on a second thread while serving");
+    demos = std::make_unique<DemonstrationThread>(std::make_unique<DemonstrationRecorder>(
+        s.app, s.train.trainer.curriculum_config, n, s.replay.n_step, s.replay.gamma,
+        s.app.seed ^ 0xD3D0));
+  }
+
+  // Moves finished demonstration episodes into B_d.
+  void collect_demonstrations() {
+    if (!demos) return;
+    service.add_demonstrations(demos->take());
+    if (!demos->done()) return;
+    service.add_demonstrations(demos->take());
+    const DemonstrationSummary sum = demos->summary();
+    log_line(who, std::to_string(sum.episodes) + " demonstrations (" +
+                      std::to_string(sum.successes) + " successful), " +
+                      std::to_string(sum.transitions) + " transitions in B_d");
+    demos.reset();
+  }
+
+  transport::Writer<protocol::SampleReply>& reply_writer(uint32_t learner) {
+    auto it = replies.find(learner);
+    if (it == replies.end()) it = replies.emplace(learner, node.sample_reply_writer(learner)).first;
+    return it->second;
+  }
+
+  void snapshot(const std::string& why) {
+    service.save(snapshot_dir);
+    log_line(who, "snapshot written to " + snapshot_dir.string() + " (" + why + ")");
+  }
+
+  // One round of work; false when there was nothing to do.
+  bool round() {
+    bool busy = false;
+    protocol::TransitionBatch b;
+    while (transitions.take(b)) {
+      service.receive(b);
+      busy = true;
+    }
+    service.drain();
+    protocol::SampleRequest q;
+    while (requests.take(q)) {
+      reply_writer(q.learner_id).write(service.sample(q));
+      ++requests_served;
+      busy = true;
+    }
+    protocol::Command c;
+    while (commands.take(c)) {
+      if (c.kind == protocol::Command::Kind::kStop) request_stop();
+      if (c.kind == protocol::Command::Kind::kCheckpoint && c.id != last_command) {
+        last_command = c.id;
+        snapshot("learner checkpoint " + std::to_string(c.id));
+      }
+    }
+    return busy;
+  }
+
+  void beat() {
+    if (!heartbeat.due()) return;
+    const auto f = service.figures();
+    heartbeat.send({{"accepting", service.accepting() ? 1.0 : 0.0},
+                    {"train_size", double(f.train_size)},
+                    {"demo_size", double(f.demo_size)},
+                    {"train_bytes", double(f.train_bytes)},
+                    {"inserts", double(f.inserts)},
+                    {"samples", double(f.samples)},
+                    {"pending", double(f.pending)},
+                    {"lost_batches", double(f.lost_batches)},
+                    {"duplicate_batches", double(f.duplicate_batches)},
+                    {"rejected_transitions", double(f.rejected_transitions)},
+                    {"rejected_messages", double(transitions.rejected() + requests.rejected())},
+                    {"requests", double(requests_served)}},
+                   !service.accepting() ? "pending queue full: actors asked to wait"
+                   : demos ? "recording demonstrations" : "");
+  }
+
+  int run(bool resume) {
+    start(resume);
+    log_line(who, "serving (incarnation " + std::to_string(incarnation) + ")");
+    while (!stop_requested()) {
+      if (!round()) transitions.wait(std::chrono::milliseconds(2));
+      collect_demonstrations();
+      beat();
+    }
+    snapshot("stop");
+    return 0;
+  }
+};
+
+void help() {
+  std::printf(
+      "usage: replay [options]\n\n"
+      "The replay service: train buffer B_t and demo buffer B_d (expert\n"
+      "demonstrations recorded at a fresh start), the samples-per-insert rate\n"
+      "limiter, sample replies to the learner. Snapshots to RUN_DIR/replay when the\n"
+      "learner checkpoints and on stop; --resume loads it.\n\n%s\n",
+      process_args_help().c_str());
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  using namespace flatslide;
+  ProcessArgs a;
+  if (!parse_process_args("replay", argc, argv, a)) return 2;
+  if (a.help) {
+    help();
+    return 0;
+  }
+  try {
+    install_stop_handlers();
+    ReplayProcess p(load_process_settings(a));
+    return p.run(a.resume);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "replay: %s\n", e.what());
+    return 1;
+  }
+}

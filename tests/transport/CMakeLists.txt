@@ -1,0 +1,15 @@
+# Transport tests: round trips through DDS in one process, rejection of raw
+# invalid samples, config errors; the netns test runs two processes on two
+# network namespaces (label "netns", needs root and `ip netns`).
+flatslide_test(transport_test
+  SOURCES roundtrip_test.cc reject_test.cc config_test.cc test_util.cc
+  LIBS flatslide_transport flatslide_idl_dds)
+# The reject tests write raw IDL samples through the internal endpoints.
+target_include_directories(transport_test PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/src)
+
+add_executable(transport_probe transport_probe.cc)
+target_link_libraries(transport_probe PRIVATE flatslide_transport flatslide_warnings)
+flatslide_help_test(transport_probe)
+add_test(NAME transport_netns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE:transport_probe>)
+set_tests_properties(transport_netns PROPERTIES LABELS "netns" TIMEOUT 60 SKIP_RETURN_CODE 77)

@@ -1,0 +1,227 @@
+// monitor: the distributed run's progress line, from the status and eval
+// topics (any host of the DDS domain). See --help.
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <thread>
+
+#include "flatslide/cluster_config.h"
+#include "flatslide/process.h"
+
+namespace flatslide {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Seen {
+  protocol::StatusReport report;
+  Clock::time_point at;
+};
+
+struct Options {
+  ProcessArgs process;
+  bool line = true;              // \r-refreshed line (else one line per period)
+  double timeout = 0;            // s, exit 1 when reached (0: never)
+  int64_t until_updates = 0;     // exit 0 once the learner reports this many updates
+  int64_t until_weights = 0;     // ... and every actor acts on at least this version
+  int actors = 0;                // how many actors --until-weights waits for
+};
+
+double value(const protocol::StatusReport& r, const std::string& key, double fallback = 0) {
+  for (const auto& [k, v] : r.values) {
+    if (k == key) return v;
+  }
+  return fallback;
+}
+
+class Monitor {
+ public:
+  Monitor(const ClusterSettings& s, const Options& o)
+      : s_(s), o_(o), node_(s.cluster.transport, "monitor"), status_(node_.status_reader()),
+        evals_(node_.eval_reader()) {}
+
+  int run() {
+    const auto start = Clock::now();
+    auto last_print = start;
+    while (!stop_requested()) {
+      poll();
+      if (done()) {
+        print(start, true);
+        return 0;
+      }
+      if (o_.timeout > 0 && seconds_since(start) > o_.timeout) {
+        print(start, true);
+        std::fprintf(stderr, "monitor: timeout after %.0f s\n", o_.timeout);
+        return 1;
+      }
+      if (seconds_since(last_print) >= s_.cluster.status_period) {
+        print(start, false);
+        last_print = Clock::now();
+      }
+      status_.wait(std::chrono::milliseconds(100));
+    }
+    print(start, true);
+    return 0;
+  }
+
+ private:
+  void poll() {
+    protocol::StatusReport r;
+    while (status_.take(r)) {
+      const std::string key = r.process + std::to_string(r.id);
+      seen_[key] = {r, Clock::now()};
+    }
+    protocol::EvalReport e;
+    while (evals_.take(e)) evals_by_suite_[e.suite] = e;
+  }
+
+  const protocol::StatusReport* find(const std::string& key) const {
+    auto it = seen_.find(key);
+    return it == seen_.end() ? nullptr : &it->second.report;
+  }
+
+  bool done() const {
+    const auto* learner = find("learner0");
+    if (o_.until_updates <= 0 && o_.until_weights <= 0) return false;
+    if (o_.until_updates > 0 && (!learner || value(*learner, "updates") < o_.until_updates)) {
+      return false;
+    }
+    if (o_.until_weights > 0) {
+      int ok = 0;
+      for (const auto& [k, v] : seen_) {
+        if (v.report.process == "actor" && value(v.report, "weights_version") >= o_.until_weights) ++ok;
+      }
+      if (ok < std::max(1, o_.actors)) return false;
+    }
+    return true;
+  }
+
+  void print(Clock::time_point start, bool final) {
+    std::string line;
+    char buf[256];
+    const double t = seconds_since(start);
+    std::snprintf(buf, sizeof buf, "[%02d:%02d:%02d]", int(t / 3600), int(t / 60) % 60, int(t) % 60);
+    line += buf;
+    if (const auto* l = find("learner0")) {
+      std::snprintf(buf, sizeof buf, " episodes %.0f | updates %.0f (%.1f/s) | w v%.0f | mu %.0f |",
+                    value(*l, "episodes"), value(*l, "updates"), value(*l, "updates_per_s"),
+                    value(*l, "weights_version"), value(*l, "mu"));
+      line += buf;
+      line += " success";
+      for (int n = 1; n <= 9; ++n) {
+        const double r = value(*l, "success_n" + std::to_string(n), -1);
+        if (r < 0) continue;
+        std::snprintf(buf, sizeof buf, " n%d %.0f%%", n, 100 * r);
+        line += buf;
+      }
+      line += " |";
+    } else {
+      line += " learner not seen |";
+    }
+    if (const auto* r = find("replay0")) {
+      const double inserts = value(*r, "inserts");
+      const double rate = last_inserts_t_ > 0 && t > last_inserts_t_
+                              ? (inserts - last_inserts_) / (t - last_inserts_t_) : 0;
+      last_inserts_ = inserts;
+      last_inserts_t_ = t;
+      std::snprintf(buf, sizeof buf, " %.1f transitions/s | replay %.0f + %.0f demo (%.0f%%)%s |",
+                    rate, value(*r, "train_size"), value(*r, "demo_size"),
+                    100 * value(*r, "train_size") / double(s_.replay.capacity_transitions),
+                    value(*r, "accepting", 1) > 0.5 ? "" : " FULL");
+      line += buf;
+    } else {
+      line += " replay not seen |";
+    }
+    if (!evals_by_suite_.empty()) {
+      line += " eval";
+      for (const auto& [suite, e] : evals_by_suite_) {
+        std::snprintf(buf, sizeof buf, " %s %.0f%% (v%llu)", suite.c_str(), 100 * e.success_rate,
+                      (unsigned long long)e.weights_version);
+        line += buf;
+      }
+      line += " |";
+    }
+    line += " up:";
+    for (const auto& [k, v] : seen_) {
+      const bool alive = seconds_since(v.at) < 3 * s_.cluster.status_period + 1;
+      line += " " + k + (alive ? "" : "(silent)");
+    }
+    if (o_.line && !final) {
+      std::fprintf(stderr, "\r%s\033[K", line.c_str());
+    } else {
+      std::fprintf(stderr, "%s%s\n", o_.line ? "\r" : "", line.c_str());
+    }
+    std::fflush(stderr);
+  }
+
+  const ClusterSettings& s_;
+  Options o_;
+  transport::Node node_;
+  transport::Reader<protocol::StatusReport> status_;
+  transport::Reader<protocol::EvalReport> evals_;
+  std::map<std::string, Seen> seen_;
+  std::map<std::string, protocol::EvalReport> evals_by_suite_;
+  double last_inserts_ = 0, last_inserts_t_ = 0;
+};
+
+void help() {
+  std::printf(
+      "usage: monitor [options] [--log-lines] [--timeout S] [--until-updates N]\n"
+      "               [--until-weights V --actors N]\n\n"
+      "Prints the distributed run's progress line (episodes, updates/s, weights\n"
+      "version, curriculum mu, recent success by object count, transitions/s,\n"
+      "replay fill, latest evaluation, which processes are alive) from the status\n"
+      "and eval topics. --log-lines: one line per period instead of a refreshed\n"
+      "line. --until-updates / --until-weights: exit 0 once the learner reports N\n"
+      "updates / N actors act on weights >= V; --timeout: exit 1 after S seconds.\n\n%s\n",
+      process_args_help().c_str());
+}
+
+// Splits the monitor's own options from the processes' common ones.
+bool parse(int argc, char** argv, Options& o) {
+  std::vector<char*> rest = {argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto next = [&](double& v) {
+      if (i + 1 >= argc) return false;
+      v = std::stod(argv[++i]);
+      return true;
+    };
+    double v = 0;
+    if (k == "--log-lines") o.line = false;
+    else if (k == "--timeout") { if (!next(o.timeout)) return false; }
+    else if (k == "--until-updates") { if (!next(v)) return false; o.until_updates = int64_t(v); }
+    else if (k == "--until-weights") { if (!next(v)) return false; o.until_weights = int64_t(v); }
+    else if (k == "--actors") { if (!next(v)) return false; o.actors = int(v); }
+    else rest.push_back(argv[i]);
+  }
+  return parse_process_args("monitor", int(rest.size()), rest.data(), o.process);
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  using namespace flatslide;
+  Options o;
+  try {
+    if (!parse(argc, argv, o)) return 2;
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "monitor: a numeric option got a non-number (see --help)\n");
+    return 2;
+  }
+  if (o.process.help) {
+    help();
+    return 0;
+  }
+  try {
+    install_stop_handlers();
+    const ClusterSettings s = load_process_settings(o.process);
+    Monitor m(s, o);
+    return m.run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "monitor: %s\n", e.what());
+    return 1;
+  }
+}
