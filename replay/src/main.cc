@@ -129,7 +129,7 @@ struct ReplayProcess {
     bool busy = false;
     protocol::TransitionBatch b;
     while (transitions.take(b)) {
-      service.receive(b);
+      if (const std::string note = service.receive(b); !note.empty()) log_line(who, note);
       busy = true;
     }
     service.drain();

@@ -61,20 +61,27 @@ void ReplayService::add_demonstrations(std::vector<Transition> transitions) {
   }
 }
 
-void ReplayService::receive(const protocol::TransitionBatch& batch) {
+std::string ReplayService::receive(const protocol::TransitionBatch& batch) {
   Sequence& seq = sequences_[batch.actor_id];
   if (seq.incarnation != batch.incarnation) {
     seq = {batch.incarnation, 0};  // a (re)started actor
   }
+  const std::string who = "actor " + std::to_string(batch.actor_id) + " (incarnation " +
+                          std::to_string(batch.incarnation) + ")";
   if (batch.sequence < seq.next) {
     ++duplicates_;
-    return;
+    return who + ": batch " + std::to_string(batch.sequence) + " received again, dropped";
   }
-  lost_ += batch.sequence - seq.next;
+  std::string note;
+  if (batch.sequence > seq.next) {
+    lost_ += batch.sequence - seq.next;
+    note = who + ": " + std::to_string(batch.sequence - seq.next) + " batches lost (expected " +
+           std::to_string(seq.next) + ", received " + std::to_string(batch.sequence) + ")";
+  }
   seq.next = batch.sequence + 1;
   if (batch.demo) {
     add_demonstrations(batch.transitions);
-    return;
+    return note;
   }
   for (const Transition& t : batch.transitions) {
     if (!validate(t).empty()) {
@@ -87,6 +94,7 @@ void ReplayService::receive(const protocol::TransitionBatch& batch) {
     pending_.pop_front();
     ++rejected_;  // counted with the rejected: received but never stored
   }
+  return note;
 }
 
 std::size_t ReplayService::drain() {

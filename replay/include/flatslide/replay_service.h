@@ -47,8 +47,9 @@ class ReplayService {
   // as rejected and skipped.
   void add_demonstrations(std::vector<Transition> transitions);
   // A batch from an actor (see the header comment). batch.demo puts its
-  // transitions into B_d directly.
-  void receive(const protocol::TransitionBatch& batch);
+  // transitions into B_d directly. Returns "" or a sentence for the log
+  // about a gap (lost batches) or a repeat.
+  std::string receive(const protocol::TransitionBatch& batch);
   // Moves queued transitions into B_t while the rate limiter allows;
   // returns how many.
   std::size_t drain();

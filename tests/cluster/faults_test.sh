@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Crash tolerance on one host (kill -9, then restart):
+#  1. an actor is killed: the learner keeps updating from the other one;
+#     the restarted actor rejoins and acts on new weights;
+#  2. the learner is killed and restarted with --resume: it continues from
+#     its last checkpoint (the log says which update) and keeps updating;
+#  3. the replay service is killed and restarted with --resume: it reloads
+#     its last snapshot, the batches the actors sent meanwhile are reported
+#     lost in its log, and the learner keeps updating.
+#   tests/cluster/faults_test.sh BUILD_DIR
+set -uo pipefail
+build=${1:?usage: faults_test.sh BUILD_DIR}
+id=$$
+domain=$((1 + (id + 101) % 232))
+dir=$(mktemp -d /tmp/flatslide_faults.XXXXXX)
+declare -A pid
+cleanup() {
+  for p in "${pid[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+cat >"$dir/cluster.yaml" <<YAML
+run_dir: "$dir/run"
+transport: {domain_id: $domain, discovery: multicast, shared_memory: true, topic_prefix: "faults$id"}
+replay: {demo_episodes: 4, samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
+learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 40}
+YAML
+export OMP_NUM_THREADS=1
+start() {  # start NAME PROGRAM ARGS...
+  local name=$1; shift
+  "$@" --cluster-config "$dir/cluster.yaml" >>"$dir/$name.log" 2>&1 &
+  pid[$name]=$!
+}
+monitor() { "$build/tools/monitor" --cluster-config "$dir/cluster.yaml" --log-lines --timeout 90 "$@" 2>&1 | tail -n 1; return "${PIPESTATUS[0]}"; }
+updates() { grep -o '"updates":[0-9]*' "$dir/run/metrics.jsonl" | tail -n 1 | cut -d: -f2; }
+fail() { echo "faults_test: FAILED: $*"; for f in "$dir"/*.log; do echo "--- $f"; tail -n 6 "$f"; done; exit 1; }
+
+start replay "$build/replay/replay"
+start learner "$build/learner/learner"
+start actor0 "$build/actor/actor" --id 0
+start actor1 "$build/actor/actor" --id 1
+monitor --until-updates 60 || fail "no training at the start"
+
+echo "faults_test: kill -9 actor1"
+kill -9 "${pid[actor1]}"; wait "${pid[actor1]}" 2>/dev/null
+monitor --until-updates 130 || fail "training stopped without actor1"
+start actor1 "$build/actor/actor" --id 1
+monitor --until-weights 16 --actors 2 || fail "the restarted actor1 did not rejoin"
+
+echo "faults_test: kill -9 learner"
+kill -9 "${pid[learner]}"; wait "${pid[learner]}" 2>/dev/null
+start learner "$build/learner/learner" --resume
+sleep 3
+resumed=$(grep -o 'resumed .* at update [0-9]*' "$dir/learner.log" | grep -o '[0-9]*$' | tail -n 1)
+[ -n "$resumed" ] && [ "$resumed" -ge 40 ] || fail "the learner did not resume from a checkpoint"
+echo "faults_test: learner resumed at update $resumed"
+monitor --until-updates $((resumed + 60)) || fail "training did not continue after the learner restart"
+
+echo "faults_test: kill -9 replay"
+kill -9 "${pid[replay]}"; wait "${pid[replay]}" 2>/dev/null
+sleep 2
+start replay "$build/replay/replay" --resume
+now=$(updates)
+monitor --until-updates $(( ${now:-0} + 60 )) || fail "training did not continue after the replay restart"
+grep -q 'resumed the snapshot' "$dir/replay.log" || fail "the replay did not reload its snapshot"
+grep -q 'batches lost' "$dir/replay.log" || fail "the batches sent while the replay was down were not reported"
+grep 'batches lost' "$dir/replay.log" | head -n 2
+echo "faults_test: passed"
