@@ -26,7 +26,8 @@ struct ActorProcess {
   Heartbeat heartbeat;
   Clock::time_point last_learner = Clock::now(), last_replay_status = Clock::now();
   bool replay_accepting = true, paused = false;
-  int64_t unsent = 0;
+  int64_t unsent = 0, published_batches = 0, published_transitions = 0;
+  uint64_t bad_weights = 0, bad_curriculum = 0, bad_status = 0;  // rejections logged
 
   ActorProcess(ClusterSettings settings, uint32_t id)
       : s(std::move(settings)), who("actor" + std::to_string(id)),
@@ -69,6 +70,9 @@ struct ActorProcess {
         if (k == "accepting") replay_accepting = v > 0.5;
       }
     }
+    log_rejections(who, weights, bad_weights);
+    log_rejections(who, curriculum, bad_curriculum);
+    log_rejections(who, status, bad_status);
   }
 
   // Publishes what the core has ready; a refused write is retried next
@@ -76,7 +80,10 @@ struct ActorProcess {
   void publish() {
     protocol::TransitionBatch b;
     while (core.take_batch(b)) {
-      if (!transitions.write(b)) {
+      if (transitions.write(b)) {
+        ++published_batches;
+        published_transitions += int64_t(b.transitions.size());
+      } else {
         ++unsent;
         log_line(who, "could not publish batch " + std::to_string(b.sequence) + ": " +
                           transitions.last_error());
@@ -128,7 +135,12 @@ struct ActorProcess {
       publish();
       beat();
     }
-    log_line(who, "stopping after " + std::to_string(core.episodes()) + " episodes");
+    if (!transitions.wait_acknowledged(std::chrono::seconds(2))) {
+      log_line(who, "the replay did not acknowledge every batch before the stop");
+    }
+    log_line(who, "stopping after " + std::to_string(core.episodes()) + " episodes; published " +
+                      std::to_string(published_transitions) + " transitions in " +
+                      std::to_string(published_batches) + " batches");
     return 0;
   }
 };

@@ -19,7 +19,7 @@ struct EvaluatorProcess {
   transport::Reader<protocol::WeightsPacket> weights;
   transport::Writer<protocol::EvalReport> evals;
   Heartbeat heartbeat;
-  uint64_t latest_version = 0;
+  uint64_t latest_version = 0, bad_weights = 0;
   protocol::EvalReport last;
 
   explicit EvaluatorProcess(ClusterSettings settings)
@@ -31,11 +31,13 @@ struct EvaluatorProcess {
   void poll() {
     protocol::WeightsPacket w;
     while (weights.take(w)) {
+      if (latest_version == 0) log_line(who, "first weights: v" + std::to_string(w.version));
       latest_version = w.version;
       std::string error;
       if (!core.offer(w, &error)) log_line(who, "refused weights v" + std::to_string(w.version) +
                                                     ": " + error);
     }
+    log_rejections(who, weights, bad_weights);
   }
 
   void beat() {

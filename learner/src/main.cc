@@ -37,6 +37,7 @@ struct LearnerProcess {
   Clock::time_point start = Clock::now();
   int64_t updates_at_start = 0, timeouts = 0, retries = 0;
   protocol::ReplayFigures replay;
+  uint64_t bad_replies = 0, bad_episodes = 0, bad_evals = 0;  // rejections logged
   std::string note;
 
   LearnerProcess(ClusterSettings settings, uint32_t learner_id)
@@ -106,6 +107,9 @@ struct LearnerProcess {
     while (episodes.take(e)) core.on_episode(e);
     protocol::EvalReport v;
     while (evals.take(v)) core.on_eval(v);
+    log_rejections(who, replies, bad_replies);
+    log_rejections(who, episodes, bad_episodes);
+    log_rejections(who, evals, bad_evals);
   }
 
   void publish() {

@@ -71,6 +71,7 @@ struct ReplayProcess {
   Heartbeat heartbeat;
   std::unique_ptr<DemonstrationThread> demos;  // while demonstrations are being recorded
   uint64_t requests_served = 0, last_command = 0;
+  uint64_t bad_transitions = 0, bad_requests = 0, bad_commands = 0;  // rejections logged
 
   explicit ReplayProcess(ClusterSettings settings)
       : s(std::move(settings)), snapshot_dir(std::filesystem::path(s.cluster.run_dir) / "replay"),
@@ -147,6 +148,9 @@ struct ReplayProcess {
         snapshot("learner checkpoint " + std::to_string(c.id));
       }
     }
+    log_rejections(who, transitions, bad_transitions);
+    log_rejections(who, requests, bad_requests);
+    log_rejections(who, commands, bad_commands);
     return busy;
   }
 
@@ -178,6 +182,15 @@ struct ReplayProcess {
       beat();
     }
     snapshot("stop");
+    const auto f = service.figures();
+    for (const auto& t : service.tallies()) {
+      log_line(who, "received from actor " + std::to_string(t.actor_id) + ": " +
+                        std::to_string(t.transitions) + " transitions in " +
+                        std::to_string(t.batches) + " batches");
+    }
+    log_line(who, "lost batches " + std::to_string(f.lost_batches) + ", duplicates " +
+                      std::to_string(f.duplicate_batches) + ", rejected transitions " +
+                      std::to_string(f.rejected_transitions));
     return 0;
   }
 };

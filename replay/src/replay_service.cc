@@ -79,6 +79,10 @@ std::string ReplayService::receive(const protocol::TransitionBatch& batch) {
            std::to_string(seq.next) + ", received " + std::to_string(batch.sequence) + ")";
   }
   seq.next = batch.sequence + 1;
+  ActorTally& tally = tallies_[batch.actor_id];
+  tally.actor_id = batch.actor_id;
+  ++tally.batches;
+  tally.transitions += batch.transitions.size();
   if (batch.demo) {
     add_demonstrations(batch.transitions);
     return note;
@@ -123,6 +127,12 @@ protocol::SampleReply ReplayService::sample(const protocol::SampleRequest& reque
   }
   reply.figures = figures();
   return reply;
+}
+
+std::vector<ReplayService::ActorTally> ReplayService::tallies() const {
+  std::vector<ActorTally> out;
+  for (const auto& [id, t] : tallies_) out.push_back(t);
+  return out;
 }
 
 protocol::ReplayFigures ReplayService::figures() const {

@@ -25,3 +25,11 @@ endif()
 if(TARGET flatslide_cluster)
   flatslide_test(cluster_config_test SOURCES cluster_config_test.cc LIBS flatslide_cluster)
 endif()
+
+# A short end-to-end run with real processes on one host: published equals
+# received, weights reach actors and a late evaluator, learner resume.
+if(TARGET actor AND TARGET monitor)
+  add_test(NAME cluster_e2e
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(cluster_e2e PROPERTIES LABELS "faults" TIMEOUT 300)
+endif()

@@ -1,6 +1,8 @@
 // WriterCore and ReaderCore: DataWriter / DataReader lifetimes and calls.
 #include "endpoint.h"
 
+#include <sstream>
+
 #include <stdexcept>
 
 namespace flatslide::transport::detail {
@@ -56,6 +58,13 @@ std::string WriterCore::write(void* sample) {
   return rc == ReturnCode_t::RETCODE_OK ? std::string() : topic_name_ + ": DDS refused the sample (" + code_name(rc) + ")";
 }
 
+bool WriterCore::wait_acknowledged(std::chrono::milliseconds timeout) {
+  const auto ms = timeout.count() < 0 ? 0 : timeout.count();
+  const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(ms / 1000),
+                                         static_cast<uint32_t>(ms % 1000) * 1000000u);
+  return writer_->wait_for_acknowledgments(d) == ReturnCode_t::RETCODE_OK;
+}
+
 int WriterCore::matched() const {
   dds::PublicationMatchedStatus s;
   writer_->get_publication_matched_status(s);
@@ -84,7 +93,11 @@ ReaderCore::~ReaderCore() {
 bool ReaderCore::take() {
   dds::SampleInfo info;
   while (reader_->take_next_sample(scratch_, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) return true;
+    if (!info.valid_data) continue;
+    std::ostringstream guid;
+    guid << info.sample_identity.writer_guid();
+    sender_ = guid.str();
+    return true;
   }
   return false;
 }

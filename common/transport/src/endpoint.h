@@ -27,6 +27,7 @@ class WriterCore {
   // history). Empty on success, else what DDS said.
   std::string write(void* sample);
   int matched() const;
+  bool wait_acknowledged(std::chrono::milliseconds timeout);
   void* scratch() const { return scratch_; }
   const std::string& topic() const { return topic_name_; }
 
@@ -54,6 +55,8 @@ class ReaderCore {
   int alive_writers() const;
   void* scratch() const { return scratch_; }
   const std::string& topic() const { return topic_name_; }
+  // The writer GUID of the last sample taken (names a bad message's sender).
+  const std::string& sender() const { return sender_; }
 
  private:
   std::shared_ptr<Participant> participant_;
@@ -62,6 +65,7 @@ class ReaderCore {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   void* scratch_ = nullptr;
   std::string topic_name_;
+  std::string sender_;
 };
 
 }  // namespace flatslide::transport::detail

@@ -37,6 +37,11 @@ bool Writer<T>::write(const T& message) {
 }
 
 template <class T>
+bool Writer<T>::wait_acknowledged(std::chrono::milliseconds timeout) {
+  return core_ && core_->wait_acknowledged(timeout);
+}
+
+template <class T>
 int Writer<T>::matched() const {
   return core_ ? core_->matched() : 0;
 }
@@ -75,7 +80,7 @@ bool Reader<T>::take(T& out) {
       return true;
     }
     ++rejected_;
-    rejection_ = core_->topic() + ": dropped a sample: " + e;
+    rejection_ = core_->topic() + ": dropped a sample from writer " + core_->sender() + ": " + e;
   }
   return false;
 }

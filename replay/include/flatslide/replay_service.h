@@ -56,6 +56,14 @@ class ReplayService {
   protocol::SampleReply sample(const protocol::SampleRequest& request);
 
   bool accepting() const { return pending_.size() < config_.pending_limit; }
+
+  // What this process received from each actor id (since start; not part
+  // of snapshots): for comparing with what the actors published.
+  struct ActorTally {
+    uint32_t actor_id = 0;
+    uint64_t batches = 0, transitions = 0;
+  };
+  std::vector<ActorTally> tallies() const;
   protocol::ReplayFigures figures() const;
 
   // Snapshot into `dir` (train.replay, demo.replay, service.txt), written
@@ -72,6 +80,7 @@ class ReplayService {
     uint64_t incarnation = 0;
     uint64_t next = 0;
   };
+  std::map<uint32_t, ActorTally> tallies_;
   ReplayConfig replay_config_;
   ReplayServiceConfig config_;
   ReplayBuffer train_, demo_;

@@ -25,6 +25,17 @@ uint64_t new_incarnation();
 // "2026-12-13 21:50:03 actor0: text" to stderr (the process's log file).
 void log_line(const std::string& who, const std::string& text);
 
+// Logs a reader's newly rejected messages: how many, and the last reason
+// (which names the topic and the sending writer). `reported` keeps the
+// count already logged.
+template <class Reader>
+void log_rejections(const std::string& who, const Reader& reader, uint64_t& reported) {
+  if (reader.rejected() == reported) return;
+  log_line(who, std::to_string(reader.rejected() - reported) +
+                    " invalid message(s) dropped; last: " + reader.last_rejection());
+  reported = reader.rejected();
+}
+
 // Seconds since `since` on the steady clock.
 double seconds_since(std::chrono::steady_clock::time_point since);
 

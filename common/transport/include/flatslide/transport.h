@@ -58,6 +58,9 @@ class Writer {
   // after a bounded retry (last_error() says which).
   bool write(const T& message);
   int matched() const;                       // readers matched now
+  // Blocks until every matched reliable reader acknowledged what was
+  // written, or `timeout` passes; true when acknowledged (before a clean exit).
+  bool wait_acknowledged(std::chrono::milliseconds timeout);
   const std::string& last_error() const { return error_; }
   const std::string& topic() const;
 

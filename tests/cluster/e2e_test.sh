@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# End to end on one host with real processes: replay, learner and 2 actors,
+# then an evaluator that joins late. Passes when
+#  - the learner makes 150 updates and both actors act on weights v5+;
+#  - the late evaluator's first weights are the current ones (not v1) and it
+#    scores a later version;
+#  - after a clean stop, what each actor published equals what the replay
+#    received from it, with no batch lost or duplicated;
+#  - a resumed learner continues from its checkpoint's update count.
+#   tests/cluster/e2e_test.sh BUILD_DIR
+set -uo pipefail
+build=${1:?usage: e2e_test.sh BUILD_DIR}
+id=$$
+domain=$((1 + (id + 53) % 232))
+dir=$(mktemp -d /tmp/flatslide_e2e.XXXXXX)
+declare -A pid
+cleanup() {
+  for p in "${pid[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+cat >"$dir/cluster.yaml" <<YAML
+run_dir: "$dir/run"
+transport: {domain_id: $domain, topic_prefix: "e2e$id"}
+replay: {demo_episodes: 4, samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
+learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 0}
+evaluator: {every_versions: 3, suites: [r3], episodes_per_suite: 2}
+YAML
+export OMP_NUM_THREADS=1
+start() {  # start NAME PROGRAM ARGS...
+  local name=$1; shift
+  "$@" --cluster-config "$dir/cluster.yaml" >>"$dir/$name.log" 2>&1 &
+  pid[$name]=$!
+}
+stop() { kill -INT "${pid[$1]}"; wait "${pid[$1]}"; unset "pid[$1]"; }
+monitor() { "$build/tools/monitor" --cluster-config "$dir/cluster.yaml" --log-lines --timeout 90 "$@" 2>&1 | tail -n 1; return "${PIPESTATUS[0]}"; }
+fail() { echo "e2e_test: FAILED: $*"; for f in "$dir"/*.log; do echo "--- $f"; tail -n 8 "$f"; done; exit 1; }
+
+start replay "$build/replay/replay"
+start learner "$build/learner/learner"
+start actor0 "$build/actor/actor" --id 0
+start actor1 "$build/actor/actor" --id 1
+monitor --until-updates 150 --until-weights 5 --actors 2 || fail "training did not advance"
+
+start evaluator "$build/evaluator/evaluator"
+for _ in $(seq 60); do grep -q 'v[0-9]* r3: success' "$dir/evaluator.log" && break; sleep 1; done
+first=$(grep -o 'first weights: v[0-9]*' "$dir/evaluator.log" | grep -o '[0-9]*$')
+[ -n "$first" ] && [ "$first" -gt 1 ] || fail "the late evaluator did not get the current weights"
+grep -q 'v[0-9]* r3: success' "$dir/evaluator.log" || fail "the evaluator scored nothing"
+echo "e2e_test: late evaluator's first weights v$first; $(grep -o 'v[0-9]* r3: success.*' "$dir/evaluator.log" | head -n 1)"
+
+stop actor0; stop actor1
+sleep 1
+stop replay
+published=$(cat "$dir/actor0.log" "$dir/actor1.log" | grep -o 'published [0-9]* transitions' | awk '{s += $2} END {print s + 0}')
+received=$(grep -o 'received from actor [0-9]*: [0-9]* transitions' "$dir/replay.log" | awk '{s += $5} END {print s + 0}')
+echo "e2e_test: actors published $published transitions, the replay received $received"
+[ "$published" = "$received" ] && [ "$published" -gt 0 ] || fail "published != received"
+grep -q 'lost batches 0, duplicates 0' "$dir/replay.log" || fail "batches were lost or duplicated"
+
+stop learner
+at=$(grep -o 'checkpoint at update [0-9]*' "$dir/learner.log" | tail -n 1 | grep -o '[0-9]*$')
+start learner "$build/learner/learner" --resume
+for _ in $(seq 20); do grep -q 'resumed' "$dir/learner.log" && break; sleep 0.5; done
+grep -q "resumed .* at update $at," "$dir/learner.log" || fail "the learner did not resume at update $at"
+echo "e2e_test: learner resumed at update $at; passed"
