@@ -2,13 +2,16 @@
 // thread: updates per second (minibatch sampled from replay, observations
 // rendered, one TD3 update), samples per second, and the time to choose an
 // action among 9 objects (observation + policy + Q over all objects).
+// --algo NAME measures a baseline (agent.h) instead: the same figures, with
+// observations counted inside its update (each agent builds its own batch).
 //
-// Usage: learner_bench [--updates N] [--batch B] [--help]
+// Usage: learner_bench [--updates N] [--batch B] [--algo NAME] [--help]
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "cpu_time.h"
+#include "flatslide/agent.h"
 #include "flatslide/agent_policy.h"
 #include "flatslide/app_config.h"
 #include "flatslide/batch_builder.h"
@@ -41,6 +44,50 @@ void fill(ReplayBuffer& buffer, const AppConfig& app, int episodes) {
     for (Transition& t : recorder.transitions()) buffer.insert(std::move(t));
     recorder.clear_output();
   }
+}
+
+// A baseline through the Agent interface (observations inside update()).
+int run_agent(Algorithm algo, int updates, int batch) {
+  const AppConfig app = load_app_config(default_app_config_path());
+  ReplayConfig rc;
+  rc.samples_per_insert = 0;
+  rc.min_size_to_sample = 1;
+  ReplayBuffer buffer(train_buffer_options(rc));
+  fill(buffer, app, 60);
+  AgentConfig ac;
+  ac.algorithm = algo;
+  const std::unique_ptr<Agent> agent =
+      make_agent(ac, ObservationConfig{}, app.sim.workspace, app.task, app.sim.primitive);
+  std::vector<Transition> sample;
+  std::mt19937_64 rng(1);
+  double t_sample = 0, t_update = 0;
+  for (int i = 0; i < updates + 3; ++i) {  // 3 warm-up updates, not timed
+    const double t0 = cpu_seconds();
+    buffer.sample(batch, sample);
+    const double t1 = cpu_seconds();
+    agent->update(sample, rng);
+    const double t2 = cpu_seconds();
+    if (i < 3) continue;
+    t_sample += t1 - t0;
+    t_update += t2 - t1;
+  }
+  SlideEnv env({app.sim, app.task, app.reward});
+  env.reset(random_scene(app.table, app.sim.workspace, app.scenes, 9, 3, 99));
+  const int acts = 2000;
+  const double a0 = cpu_seconds();
+  for (int i = 0; i < acts; ++i) agent->act(env, Exploration{}, rng);
+  const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
+  const double per_update = (t_sample + t_update) / updates;
+  std::printf("%s: batch %d, %d updates, buffer %zu transitions\n",
+              std::string(algorithm_name(algo)).c_str(), batch, updates, buffer.size());
+  std::printf("per update: sample %.2f ms, observations + update %.2f ms CPU\n",
+              1e3 * t_sample / updates, 1e3 * t_update / updates);
+  std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
+  std::printf("{\"algo\": \"%s\", \"updates_per_s\": %.2f, \"samples_per_s\": %.1f, "
+              "\"actor_infer_us_n9\": %.1f}\n",
+              std::string(algorithm_name(algo)).c_str(), 1.0 / per_update, batch / per_update,
+              infer_us);
+  return 0;
 }
 
 int run(int updates, int batch) {
@@ -95,12 +142,14 @@ int run(int updates, int batch) {
 int main(int argc, char** argv) {
   int updates = 30;
   int batch = flatslide::TrainerConfig{}.batch_size;
+  std::string algo = "ours";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: learner_bench [--updates N] [--batch B]\n"
+      std::printf("usage: learner_bench [--updates N] [--batch B] [--algo NAME]\n"
                   "Learner updates/s, samples/s and the 9-object action time of the default\n"
-                  "configuration, one thread (CPU time); last line is JSON.\n");
+                  "configuration, one thread (CPU time); last line is JSON. --algo: one of\n"
+                  "ours (default), pdqn, mpdqn, qtd3, arbitrary_td3.\n");
       return 0;
     }
     if (i + 1 >= argc) {
@@ -109,13 +158,21 @@ int main(int argc, char** argv) {
     }
     if (a == "--updates") updates = std::atoi(argv[++i]);
     else if (a == "--batch") batch = std::atoi(argv[++i]);
+    else if (a == "--algo") algo = argv[++i];
     else {
       std::fprintf(stderr, "learner_bench: unknown option %s (see --help)\n", a.c_str());
       return 2;
     }
   }
   try {
-    return flatslide::run(updates, batch);
+    const auto parsed = flatslide::parse_algorithm(algo);
+    if (!parsed) {
+      std::fprintf(stderr, "learner_bench: --algo %s is not one of %s\n", algo.c_str(),
+                   flatslide::kAlgorithmNames);
+      return 2;
+    }
+    if (*parsed == flatslide::Algorithm::kOurs) return flatslide::run(updates, batch);
+    return flatslide::run_agent(*parsed, updates, batch);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "learner_bench: %s\n", e.what());
     return 1;

@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "flatslide/agent_policy.h"
+#include "flatslide/agent.h"
 #include "flatslide/app_config.h"
 #include "flatslide/expert.h"
 #include "flatslide/rollout.h"
 #include "flatslide/scene_file.h"
+#include "flatslide/train_settings.h"
 
 #include "cli.h"
 
@@ -24,15 +25,21 @@ struct Args {
   std::string suites = "r3,r6,r9,c3,c6,c9";
   int episodes = 0;        // per suite, 0 = all
   bool layer_norm = false;
+  std::string algo = "ours";
+  std::string train_config;  // the run's train.yaml: agent and observation settings
+  int max_objects = BaselineConfig{}.max_objects;
 };
 
 void print_help() {
   std::puts(
       "usage: evaluate [--checkpoint RUN/checkpoint] [--layer-norm 0|1] [--suites r3,c3,...]\n"
+      "                [--algo NAME] [--max-objects N] [--train-config RUN/train.yaml]\n"
       "                [--episodes N] [--config FILE] [--help]\n"
       "\n"
       "Greedy episodes of a trained agent (the agent/ folder of a trainer checkpoint;\n"
-      "--layer-norm as it was trained) on the suite files deploy/suites/<name>.yaml,\n"
+      "--layer-norm, --algo (ours|pdqn|mpdqn|qtd3|arbitrary_td3) and --max-objects as\n"
+      "it was trained, or all of them from the run's --train-config) on the suite\n"
+      "files deploy/suites/<name>.yaml,\n"
       "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
       "a last JSON line with success_<suite> (percent) and actions_<suite>.");
 }
@@ -60,6 +67,9 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     else if (k == "--suites") a.suites = v;
     else if (k == "--episodes") a.episodes = std::stoi(v);
     else if (k == "--layer-norm") a.layer_norm = v == "1";
+    else if (k == "--algo") a.algo = v;
+    else if (k == "--max-objects") a.max_objects = std::stoi(v);
+    else if (k == "--train-config") a.train_config = v;
     else {
       std::fprintf(stderr, "evaluate: unknown option %s (see --help)\n", k.c_str());
       return false;
@@ -70,26 +80,38 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
 
 int run(const Args& a) {
   const AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
-  ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
-  OursConfig oc;
-  oc.actor.layer_norm = oc.critic.layer_norm = a.layer_norm;
-  OursAgent agent(obs.object_dim(), oc, app.sim.primitive);
-  std::unique_ptr<Policy> policy;
-  if (a.checkpoint.empty()) {
-    policy = std::make_unique<ScriptedExpert>();
-  } else {
-    agent.load(std::filesystem::path(a.checkpoint) / "agent");
-    policy = std::make_unique<AgentPolicy>(agent, obs);
+  AgentConfig ac;
+  ObservationConfig oc;
+  if (!a.train_config.empty()) {
+    const TrainSettings s = load_train_settings(a.train_config);
+    ac = s.agent_config();
+    oc = s.observation;
   }
+  const auto algo = parse_algorithm(a.algo);
+  if (!algo) throw std::invalid_argument("--algo " + a.algo + ": expected one of " +
+                                         kAlgorithmNames);
+  if (a.train_config.empty()) {
+    ac.algorithm = *algo;
+    ac.ours.actor.layer_norm = ac.ours.critic.layer_norm = a.layer_norm;
+    ac.baseline.max_objects = a.max_objects;
+  }
+  std::unique_ptr<Agent> agent;
+  ScriptedExpert expert;
+  if (!a.checkpoint.empty()) {
+    agent = make_agent(ac, oc, app.sim.workspace, app.task, app.sim.primitive);
+    agent->load(std::filesystem::path(a.checkpoint) / "agent");
+  }
+  const std::string name = agent ? std::string(algorithm_name(ac.algorithm)) : "expert";
   SlideEnv env({app.sim, app.task, app.reward});
-  std::string json = "{\"policy\": \"" + std::string(policy->name()) + "\"";
+  std::string json = "{\"policy\": \"" + name + "\"";
   for (const std::string& name : split(a.suites)) {
     const Suite suite = load_suite_file(repository_root() + "/deploy/suites/" + name + ".yaml");
     std::vector<Scene> scenes = suite.scenes;
     if (a.episodes > 0 && static_cast<size_t>(a.episodes) < scenes.size()) {
       scenes.resize(a.episodes);
     }
-    const EpisodeTally t = run_episodes(env, *policy, scenes, app.seed);
+    const EpisodeTally t = agent ? run_agent_episodes(env, *agent, scenes, app.seed)
+                                 : run_episodes(env, expert, scenes, app.seed);
     const double success = 100.0 * t.success_rate(), mean = t.mean_actions();
     std::printf("%s: %d episodes, success %.1f%%, actions %.2f, falls %d\n", name.c_str(),
                 t.episodes, success, mean, t.falls);

@@ -1,5 +1,5 @@
 // train: the in-process trainer (environment, replay and learner in one
-// process) for the paper's method. See --help.
+// process) for the paper's method or a baseline (--algo). See --help.
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -18,13 +18,14 @@ void print_help() {
   std::puts(
       "usage: train [--config FILE] [--train-config FILE] [flags...] [--resume] [--help]\n"
       "\n"
-      "Trains the paper's method (weight-sharing policy, twin Q, TD3) in one process.\n"
+      "Trains the paper's method (weight-sharing policy, twin Q, TD3) or a baseline\n"
+      "(--algo ours|pdqn|mpdqn|qtd3|arbitrary_td3; agent.algorithm) in one process.\n"
       "--config: the world (default deploy/config/default.yaml); --train-config: the\n"
       "learner (default deploy/config/train.yaml). Flags override the file:\n"
       "  --steps N --objects N --targets T --out DIR --batch B --updates-per-step U\n"
       "  --warmup N --eval-every N --eval-episodes N --demos N --eval-suite FILE\n"
       "  --checkpoint-every N --n-step N --gamma G --actor-lr LR --critic-lr LR\n"
-      "  --layer-norm 0|1 --seed S --no-progress\n"
+      "  --layer-norm 0|1 --seed S --algo NAME --max-objects N --no-progress\n"
       "Writes DIR/metrics.jsonl (episode, update, eval lines), DIR/config.yaml and\n"
       "DIR/train.yaml (what was used) and DIR/checkpoint/. --resume continues from\n"
       "DIR/checkpoint. Prints the final evaluation as a JSON line.");
@@ -56,6 +57,11 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
   return true;
 }
 
+Algorithm algorithm_or_throw(const std::string& name) {
+  if (auto a = parse_algorithm(name)) return *a;
+  throw std::invalid_argument("--algo " + name + ": expected one of " + kAlgorithmNames);
+}
+
 // Applies one flag; false when the flag is unknown.
 bool apply(const std::string& k, const std::string& v, AppConfig& app, TrainSettings& s) {
   TrainerConfig& t = s.trainer;
@@ -77,6 +83,8 @@ bool apply(const std::string& k, const std::string& v, AppConfig& app, TrainSett
   else if (k == "--critic-lr") s.agent.critic_lr = std::stod(v);
   else if (k == "--layer-norm") s.agent.actor.layer_norm = s.agent.critic.layer_norm = v == "1";
   else if (k == "--seed") app.seed = s.agent.seed = std::stoull(v);
+  else if (k == "--algo") s.algorithm = algorithm_or_throw(v);
+  else if (k == "--max-objects") s.baseline.max_objects = std::stoi(v);
   else return false;
   return true;
 }
@@ -93,7 +101,7 @@ int run(const Args& a) {
   }
   s.trainer.resume = a.resume;
   if (a.no_progress) s.trainer.progress = false;
-  InProcessTrainer trainer(app, s.trainer, s.agent, s.observation, s.replay);
+  InProcessTrainer trainer(app, s.trainer, s.agent_config(), s.observation, s.replay);
   std::ofstream(s.trainer.out_dir + "/config.yaml") << dump_app_config(app);
   std::ofstream(s.trainer.out_dir + "/train.yaml") << dump_train_settings(s);
   const EvalResult r = trainer.run();

@@ -40,7 +40,11 @@ curriculum:                      # Algorithm 1 (common/curriculum/include/flatsl
   epsilon_floor: 0.02            # epsilon never decays below this
   delta_floor: 0.05              # delta never decays below this
 
-agent:                           # the paper's method (TD3 on (k, d, theta))
+agent:                           # the learner; TD3 settings below serve every algorithm
+  algorithm: ours                # ours | pdqn | mpdqn | qtd3 | arbitrary_td3 (docs/learning.md)
+  max_objects: 9                 # count, slots of pdqn, mpdqn, arbitrary_td3: states padded to it (masked); more objects is an error
+  baseline_actor_hidden: [256, 256]   # widths, actor MLP of pdqn, mpdqn, arbitrary_td3
+  baseline_critic_hidden: [256, 256]  # widths, Q MLP of pdqn, mpdqn, arbitrary_td3
   actor_encoder: [128, 128]      # widths, per-object encoder of the policy
   actor_head: [128]              # widths, policy head
   critic_encoder: [128, 128]     # widths, per-object encoder of each critic

@@ -134,7 +134,7 @@ TEST(SnapshotTest, UnsupportedVersionIsReported) {
   std::string bytes = saved(used_buffer());
   bytes[8] = 7;  // version is the little-endian u32 after the magic
   EXPECT_EQ(load_error(bytes),
-            "replay snapshot: version 7 is not supported (this build reads version 1)");
+            "replay snapshot: version 7 is not supported (this build reads versions 1 and 2)");
 }
 
 TEST(SnapshotTest, FlippedBitIsReportedAsBadChecksum) {
@@ -170,6 +170,29 @@ TEST(SnapshotTest, FailedLoadLeavesTheBufferUnchanged) {
   EXPECT_EQ(b.at(0), oldest);
   EXPECT_EQ(b.stats().inserts, before.inserts);
   EXPECT_EQ(b.stats().samples, before.samples);
+}
+
+// ArbitraryTD3's press actions need version 2; buffers without any keep
+// writing version 1 (readable by earlier builds).
+TEST(SnapshotTest, PressRecordsRoundTripAsVersion2AndPlainOnesStayVersion1) {
+  ReplayBuffer b(small_options());
+  Transition plain = make_transition(1);
+  Transition press = make_transition(2);
+  press.action.is_press = true;
+  press.action.chosen.object = -1;  // the pad hit no object
+  press.action.press = {{0.05, -0.03}, 0.08, 1.25};
+  b.insert(plain);
+  EXPECT_EQ(saved(b)[8], 1);
+  b.insert(press);
+  const std::string bytes = saved(b);
+  EXPECT_EQ(bytes[8], 2);
+  ReplayBuffer restored(small_options());
+  std::istringstream in(bytes);
+  restored.load(in);
+  ASSERT_EQ(restored.size(), 2u);
+  EXPECT_EQ(restored.at(0), plain);
+  EXPECT_EQ(restored.at(1), press);
+  EXPECT_EQ(restored.at(1).action.press.point.y, -0.03);
 }
 
 }  // namespace

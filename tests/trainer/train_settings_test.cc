@@ -33,8 +33,19 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.trainer.curriculum = true;
   s.trainer.curriculum_config.targets = TargetRule::kPaper;
   s.trainer.curriculum_config.window = 7;
+  s.algorithm = Algorithm::kMpdqn;
+  s.baseline.max_objects = 4;
+  s.baseline.critic_hidden = {64};
   const std::string text = dump_train_settings(s);
   EXPECT_EQ(dump_train_settings(parse_train_settings(text, "dump.yaml")), text);
+}
+
+TEST(TrainSettingsTest, AlgorithmIsReadByName) {
+  const TrainSettings s =
+      parse_train_settings("agent:\n  algorithm: arbitrary_td3\n  max_objects: 3\n", "a.yaml");
+  EXPECT_EQ(s.algorithm, Algorithm::kArbitraryTd3);
+  EXPECT_EQ(s.agent_config().baseline.max_objects, 3);
+  EXPECT_NE(error_of("agent:\n  algorithm: dqn\n").find("algorithm"), std::string::npos);
 }
 
 TEST(TrainSettingsTest, UnknownKeyNamesFileLineAndKey) {

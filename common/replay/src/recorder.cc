@@ -43,7 +43,9 @@ Transition one_step_transition(const StateRecord& before, const SlideAction& act
   Transition t;
   t.state = before;
   t.next = moved(before, result.states);
-  t.action = {action, result.primitive.executed_distance, result.primitive.executed};
+  t.action.chosen = action;
+  t.action.executed_distance = result.primitive.executed_distance;
+  t.action.executed = result.primitive.executed;
   t.reward = result.reward;
   t.n_steps = 1;
   t.n_step_return = result.reward.total;
@@ -54,6 +56,16 @@ Transition one_step_transition(const StateRecord& before, const SlideAction& act
   t.step = step;
   t.actor_id = meta.actor_id;
   t.from_demo_state = meta.from_demo_state;
+  return t;
+}
+
+Transition one_step_transition(const StateRecord& before, const PressAction& action,
+                               const StepResult& result, const EpisodeMeta& meta, int step,
+                               double gamma) {
+  const SlideAction chosen{result.primitive.pressed_object, action.distance, action.angle};
+  Transition t = one_step_transition(before, chosen, result, meta, step, gamma);
+  t.action.is_press = true;
+  t.action.press = action;
   return t;
 }
 
@@ -115,7 +127,15 @@ void EpisodeRecorder::begin(const SlideEnv& env, const EpisodeMeta& meta) {
 
 void EpisodeRecorder::observe(const SlideAction& action, const StepResult& result) {
   if (!active_) throw std::logic_error("EpisodeRecorder::observe outside an episode");
-  const Transition t = one_step_transition(last_, action, result, meta_, step_, gamma_);
+  push(one_step_transition(last_, action, result, meta_, step_, gamma_), result);
+}
+
+void EpisodeRecorder::observe(const PressAction& action, const StepResult& result) {
+  if (!active_) throw std::logic_error("EpisodeRecorder::observe outside an episode");
+  push(one_step_transition(last_, action, result, meta_, step_, gamma_), result);
+}
+
+void EpisodeRecorder::push(const Transition& t, const StepResult& result) {
   last_ = t.next;
   ++step_;
   active_ = !result.done();

@@ -12,7 +12,13 @@ using replay_io::Reader;
 using replay_io::Writer;
 
 constexpr char kMagic[8] = {'F', 'S', 'R', 'E', 'P', 'L', 'A', 'Y'};
-constexpr uint32_t kVersion = 1;
+// Version 1: records without the press fields. Version 2 (ArbitraryTD3's
+// press-and-drag actions): every record ends with u8 is_press and, when set,
+// 4 x f64 press (point.x, point.y, distance, angle). save() writes version 1
+// when no record is a press (byte-identical to earlier builds, readable by
+// them), version 2 otherwise; load() reads both.
+constexpr uint32_t kVersionPlain = 1;
+constexpr uint32_t kVersionPress = 2;
 constexpr std::size_t kMaxRngText = 1 << 16;  // bytes; mt19937_64 needs about 6 KB
 
 void write_state(Writer& w, const StateRecord& s) {
@@ -35,7 +41,25 @@ void write_state(Writer& w, const StateRecord& s) {
   }
 }
 
-void write_transition(Writer& w, const Transition& t) {
+void write_press(Writer& w, const ActionRecord& a) {
+  w.flag(a.is_press);
+  if (!a.is_press) return;
+  w.f64(a.press.point.x);
+  w.f64(a.press.point.y);
+  w.f64(a.press.distance);
+  w.f64(a.press.angle);
+}
+
+void read_press(Reader& r, ActionRecord& a) {
+  a.is_press = r.flag("press flag");
+  if (!a.is_press) return;
+  a.press.point.x = r.f64("press");
+  a.press.point.y = r.f64("press");
+  a.press.distance = r.f64("press");
+  a.press.angle = r.f64("press");
+}
+
+void write_transition(Writer& w, const Transition& t, uint32_t version) {
   write_state(w, t.state);
   w.i32(t.action.chosen.object);
   w.f64(t.action.chosen.distance);
@@ -56,6 +80,7 @@ void write_transition(Writer& w, const Transition& t) {
   w.i32(t.step);
   w.i32(t.actor_id);
   w.flag(t.from_demo_state);
+  if (version >= kVersionPress) write_press(w, t.action);
 }
 
 void read_state(Reader& r, StateRecord& s) {
@@ -83,7 +108,7 @@ void read_state(Reader& r, StateRecord& s) {
   }
 }
 
-void read_transition(Reader& r, Transition& t) {
+void read_transition(Reader& r, Transition& t, uint32_t version) {
   read_state(r, t.state);
   t.action.chosen.object = r.i32("action");
   t.action.chosen.distance = r.f64("action");
@@ -104,20 +129,21 @@ void read_transition(Reader& r, Transition& t) {
   t.step = r.i32("step");
   t.actor_id = r.i32("actor id");
   t.from_demo_state = r.flag("from_demo_state flag");
+  if (version >= kVersionPress) read_press(r, t.action);
 }
 
-void read_header(Reader& r) {
+uint32_t read_header(Reader& r) {
   char magic[8];
   r.bytes(magic, 8, "magic");
   if (std::memcmp(magic, kMagic, 8) != 0) {
     throw SnapshotError("replay snapshot: bad magic (not a FSREPLAY file)");
   }
   const uint32_t version = r.u32("version");
-  if (version != kVersion) {
+  if (version != kVersionPlain && version != kVersionPress) {
     throw SnapshotError("replay snapshot: version " + std::to_string(version) +
-                        " is not supported (this build reads version " + std::to_string(kVersion) +
-                        ")");
+                        " is not supported (this build reads versions 1 and 2)");
   }
+  return version;
 }
 
 }  // namespace
@@ -125,14 +151,17 @@ void read_header(Reader& r) {
 void ReplayBuffer::save(std::ostream& out) const {
   Writer w(out);
   w.bytes(kMagic, 8);
-  w.u32(kVersion);
+  bool press = false;
+  for (const Transition& t : items_) press = press || t.action.is_press;
+  const uint32_t version = press ? kVersionPress : kVersionPlain;
+  w.u32(version);
   const RateLimiterCounters& c = limiter_.counters();
   w.i64(c.inserts);
   w.i64(c.deletes);
   w.i64(c.samples);
   w.text(rng_.state());
   w.u64(items_.size());
-  for (const Transition& t : items_) write_transition(w, t);
+  for (const Transition& t : items_) write_transition(w, t, version);
   const uint64_t hash = w.hash();
   w.u64(hash);
   if (!out) throw std::runtime_error("ReplayBuffer::save: the stream failed");
@@ -140,7 +169,7 @@ void ReplayBuffer::save(std::ostream& out) const {
 
 void ReplayBuffer::load(std::istream& in) {
   Reader r(in);
-  read_header(r);
+  const uint32_t version = read_header(r);
   RateLimiterCounters c;
   c.inserts = r.i64("rate limiter counters");
   c.deletes = r.i64("rate limiter counters");
@@ -152,7 +181,7 @@ void ReplayBuffer::load(std::istream& in) {
   std::size_t bytes = 0;
   for (uint64_t i = 0; i < count; ++i) {
     Transition& t = items.emplace_back();
-    read_transition(r, t);
+    read_transition(r, t, version);
     if (std::string e = validate(t); !e.empty()) {
       throw SnapshotError("replay snapshot: record " + std::to_string(i) + " is invalid: " + e);
     }

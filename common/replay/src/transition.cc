@@ -60,7 +60,9 @@ bool same(const TableSpec& a, const TableSpec& b) {
 bool same(const ActionRecord& a, const ActionRecord& b) {
   return a.chosen.object == b.chosen.object && a.chosen.distance == b.chosen.distance &&
          a.chosen.angle == b.chosen.angle && a.executed_distance == b.executed_distance &&
-         a.executed == b.executed;
+         a.executed == b.executed && a.is_press == b.is_press &&
+         a.press.point.x == b.press.point.x && a.press.point.y == b.press.point.y &&
+         a.press.distance == b.press.distance && a.press.angle == b.press.angle;
 }
 bool same(const StepReward& a, const StepReward& b) {
   return a.total == b.total && a.sparse == b.sparse && a.extra == b.extra &&

@@ -77,14 +77,18 @@ std::string check_same_objects(const StateRecord& a, const StateRecord& b) {
 }
 
 std::string check_action(const ActionRecord& a, size_t objects) {
-  if (a.chosen.object < 0 || static_cast<size_t>(a.chosen.object) >= objects) {
-    return "action.chosen.object " + std::to_string(a.chosen.object) + " is outside [0, " +
-           std::to_string(objects) + ")";
+  const int lowest = a.is_press ? -1 : 0;  // a press may hit no object
+  if (a.chosen.object < lowest || static_cast<int64_t>(a.chosen.object) >=
+                                      static_cast<int64_t>(objects)) {
+    return "action.chosen.object " + std::to_string(a.chosen.object) + " is outside [" +
+           std::to_string(lowest) + ", " + std::to_string(objects) + ")";
   }
-  const double values[] = {a.chosen.distance, a.chosen.angle, a.executed_distance};
+  const double values[] = {a.chosen.distance, a.chosen.angle, a.executed_distance,
+                           a.press.point.x, a.press.point.y, a.press.distance, a.press.angle};
   const char* names[] = {"action.chosen.distance", "action.chosen.angle",
-                         "action.executed_distance"};
-  for (int i = 0; i < 3; ++i) {
+                         "action.executed_distance", "action.press.point.x",
+                         "action.press.point.y", "action.press.distance", "action.press.angle"};
+  for (int i = 0; i < 7; ++i) {
     if (std::string e = finite(names[i], values[i]); !e.empty()) return e;
   }
   return {};

@@ -87,8 +87,16 @@ void read_curriculum(const YamlNode& node, CurriculumConfig& c) {
   if (const std::string e = validate(c); !e.empty()) node.fail(e);
 }
 
-void read_agent(const YamlNode& node, OursConfig& a) {
+void read_agent(const YamlNode& node, TrainSettings& s) {
+  OursConfig& a = s.agent;
   MapReader r(node);
+  if (auto n = r.get("algorithm")) {
+    s.algorithm = static_cast<Algorithm>(
+        read_name(*n, {"ours", "pdqn", "mpdqn", "qtd3", "arbitrary_td3"}));
+  }
+  r.read("max_objects", s.baseline.max_objects, 1, kMaxObjects);
+  read_widths(r, "baseline_actor_hidden", s.baseline.actor_hidden);
+  read_widths(r, "baseline_critic_hidden", s.baseline.critic_hidden);
   read_widths(r, "actor_encoder", a.actor.encoder);
   read_widths(r, "actor_head", a.actor.head);
   read_widths(r, "critic_encoder", a.critic.encoder);
@@ -161,7 +169,7 @@ TrainSettings parse_train_settings(const std::string& yaml_text, const std::stri
   if (!root.node || root.node.IsNull()) return s;
   MapReader r(root);
   section(r, "trainer", read_trainer, s.trainer);
-  section(r, "agent", read_agent, s.agent);
+  section(r, "agent", read_agent, s);
   section(r, "replay", read_replay, s.replay);
   section(r, "observation", read_observation, s.observation);
   section(r, "curriculum", read_curriculum, s.trainer.curriculum_config);
@@ -203,7 +211,11 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  delta_start: " << d(c.delta_start) << "\n  xi: " << d(c.xi)
     << "\n  epsilon_floor: " << d(c.epsilon_floor) << "\n  delta_floor: " << d(c.delta_floor)
     << "\n";
-  o << "agent:\n  actor_encoder: " << widths(a.actor.encoder)
+  o << "agent:\n  algorithm: " << algorithm_name(s.algorithm)
+    << "\n  max_objects: " << s.baseline.max_objects
+    << "\n  baseline_actor_hidden: " << widths(s.baseline.actor_hidden)
+    << "\n  baseline_critic_hidden: " << widths(s.baseline.critic_hidden)
+    << "\n  actor_encoder: " << widths(a.actor.encoder)
     << "\n  actor_head: " << widths(a.actor.head)
     << "\n  critic_encoder: " << widths(a.critic.encoder)
     << "\n  critic_head: " << widths(a.critic.head)

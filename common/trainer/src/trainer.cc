@@ -9,8 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "flatslide/agent_policy.h"
-#include "flatslide/batch_builder.h"
+#include "flatslide/ours_learner.h"
 #include "flatslide/expert.h"
 #include "flatslide/mixed_sampler.h"
 #include "flatslide/random_policy.h"
@@ -74,6 +73,18 @@ std::filesystem::path checkpoint_path(const std::string& out_dir) {
   return dir;
 }
 
+// A flat baseline's slots must hold every scene the run can draw.
+void check_slots(const AgentConfig& a, const TrainerConfig& t) {
+  const bool flat = a.algorithm == Algorithm::kPdqn || a.algorithm == Algorithm::kMpdqn ||
+                    a.algorithm == Algorithm::kArbitraryTd3;
+  const int most = t.curriculum ? t.curriculum_config.max_objects : t.objects;
+  if (flat && most > a.baseline.max_objects) {
+    throw std::invalid_argument(std::string(algorithm_name(a.algorithm)) + ": scenes of " +
+                                std::to_string(most) + " objects do not fit max_objects " +
+                                std::to_string(a.baseline.max_objects));
+  }
+}
+
 Exploration lerp(const Exploration& a, const Exploration& b, double f) {
   f = std::clamp(f, 0.0, 1.0);
   return {a.epsilon + f * (b.epsilon - a.epsilon), a.delta + f * (b.delta - a.delta)};
@@ -85,21 +96,20 @@ struct InProcessTrainer::Impl {
   TrainerConfig tc;
   EnvConfig env_cfg;
   SlideEnv env, eval_env;
-  ObservationBuilder obs;
-  OursAgent agent;
+  std::unique_ptr<Agent> agent;
   ReplayBuffer buffer;
   ReplayBuffer demo;
   MixedSampler sampler;
   EpisodeRecorder recorder;
   int recorder_n_step;
   double recorder_gamma;
-  BatchBuilder builder;
   RandomPolicy random_policy;
-  AgentPolicy policy;
+  // Exploration draws of the episode being run, reseeded at each episode
+  // start (so checkpoints, at episode ends, need not hold it).
+  std::mt19937_64 episode_rng;
   std::mt19937_64 update_rng;
   MetricsWriter metrics;
   std::vector<Transition> sample;
-  AgentBatch batch;
   int64_t env_steps = 0, episodes = 0, updates = 0, rejected_transitions = 0;
   double updates_due = 0;
   std::deque<bool> recent;  // last 100 episode outcomes
@@ -107,17 +117,17 @@ struct InProcessTrainer::Impl {
   EvalResult last_eval;
   Clock::time_point start = Clock::now(), last_progress = start;
 
-  Impl(const AppConfig& a, const TrainerConfig& t, const OursConfig& oc,
+  Impl(const AppConfig& a, const TrainerConfig& t, const AgentConfig& ac,
        const ObservationConfig& ob, const ReplayConfig& rc)
       : app(a), tc(t), env_cfg{a.sim, a.task, a.reward}, env(env_cfg), eval_env(env_cfg),
-        obs(ob, a.sim.workspace, a.task), agent(obs.object_dim(), oc, a.sim.primitive),
+        agent(make_agent(ac, ob, a.sim.workspace, a.task, a.sim.primitive)),
         buffer(train_buffer_options(trainer_replay(rc, t))),
         demo(demo_buffer_options(trainer_replay(rc, t))),
         sampler(buffer, demo, t.demo_episodes > 0 ? rc.demo_fraction : 0.0),
         recorder(rc.n_step, rc.gamma), recorder_n_step(rc.n_step), recorder_gamma(rc.gamma),
-        builder(obs, agent), random_policy(a.seed),
-        policy(agent, obs), update_rng(a.seed + 7),
+        random_policy(a.seed), update_rng(a.seed + 7),
         metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume) {
+    check_slots(ac, t);
     if (t.curriculum) curriculum.emplace(t.curriculum_config, a.seed + 11);
   }
 
@@ -153,8 +163,7 @@ void InProcessTrainer::Impl::learn() {
   updates_due += tc.updates_per_step;
   while (updates_due >= 1 && sampler.can_sample(b)) {
     sampler.sample(b, sample);
-    builder.build(sample, batch);
-    last = agent.update(batch, update_rng);
+    last = agent->update(sample, update_rng);
     ++updates;
     updates_due -= 1;
     if (tc.log_every_updates > 0 && updates % tc.log_every_updates == 0) {
@@ -195,11 +204,20 @@ void InProcessTrainer::Impl::record_demonstrations() {
 }
 
 void InProcessTrainer::Impl::run_episode_step() {
-  const bool warm = env_steps < tc.warmup_steps;
-  policy.set_exploration(exploration());
-  const SlideAction a = warm ? random_policy.act(env) : policy.act(env);
-  const StepResult r = env.step(a);
-  recorder.observe(a, r);
+  AgentAction a;
+  if (env_steps >= tc.warmup_steps) {
+    a = agent->act(env, exploration(), episode_rng);
+  } else if (auto own = agent->random_action(env, episode_rng)) {
+    a = *own;  // ArbitraryTD3: random presses
+  } else {
+    a.slide = random_policy.act(env);
+  }
+  const StepResult r = step_env(env, a);
+  if (a.press) {
+    recorder.observe(*a.press, r);
+  } else {
+    recorder.observe(a.slide, r);
+  }
   ++env_steps;
   for (Transition& t : recorder.transitions()) {
     try {
@@ -243,11 +261,26 @@ void InProcessTrainer::Impl::progress(bool final) {
 InProcessTrainer::InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer,
                                    const OursConfig& agent, const ObservationConfig& observation,
                                    const ReplayConfig& replay)
-    : impl_(std::make_unique<Impl>(app, trainer, agent, observation, replay)) {}
+    : InProcessTrainer(app, trainer, AgentConfig{Algorithm::kOurs, agent, {}}, observation,
+                       replay) {}
 
 InProcessTrainer::~InProcessTrainer() = default;
 
-OursAgent& InProcessTrainer::agent() { return impl_->agent; }
+InProcessTrainer::InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer,
+                                   const AgentConfig& agent, const ObservationConfig& observation,
+                                   const ReplayConfig& replay)
+    : impl_(std::make_unique<Impl>(app, trainer, agent, observation, replay)) {}
+
+OursAgent& InProcessTrainer::agent() {
+  auto* ours = dynamic_cast<OursLearner*>(impl_->agent.get());
+  if (ours == nullptr) {
+    throw std::logic_error("InProcessTrainer::agent(): the run's algorithm is " +
+                           std::string(algorithm_name(impl_->agent->algorithm())));
+  }
+  return ours->ours();
+}
+
+Agent& InProcessTrainer::learner() { return *impl_->agent; }
 
 EvalResult InProcessTrainer::run() {
   Impl& s = *impl_;
@@ -262,7 +295,7 @@ EvalResult InProcessTrainer::run() {
   while (s.env_steps < s.tc.env_steps) {
     s.env.reset(s.training_scene(s.episodes));
     s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, false});
-    s.policy.begin_episode(s.env, derive_seed(s.app.seed + 1, s.episodes));
+    s.episode_rng.seed(derive_seed(s.app.seed + 1, s.episodes));
     // The last episode is completed: every checkpoint is at an episode end.
     while (!s.env.done()) {
       s.run_episode_step();
@@ -288,8 +321,7 @@ EvalResult InProcessTrainer::run() {
 
 EvalResult InProcessTrainer::Impl::greedy_episodes(const std::vector<Scene>& scenes,
                                                   uint64_t seed) {
-  AgentPolicy greedy(agent, obs);
-  const EpisodeTally t = run_episodes(eval_env, greedy, scenes, seed);
+  const EpisodeTally t = run_agent_episodes(eval_env, *agent, scenes, seed);
   return {t.episodes, t.success_rate(), t.mean_actions(), t.falls};
 }
 
@@ -317,7 +349,7 @@ EvalResult InProcessTrainer::evaluate(int episodes, int objects, int targets, ui
 
 void InProcessTrainer::Impl::save(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  agent.save(dir / "agent");
+  agent->save(dir / "agent");
   {
     std::ofstream train_out(dir / "train.replay", std::ios::binary);
     buffer.save(train_out);
@@ -355,7 +387,7 @@ void InProcessTrainer::Impl::load(const std::filesystem::path& dir) {
   read("rejected", rejected_transitions);
   read("update_rng", update_rng);
   if (curriculum) curriculum->restore(read_curriculum(in, (dir / "trainer.txt").string()));
-  agent.load(dir / "agent");
+  agent->load(dir / "agent");
   std::ifstream train_in(dir / "train.replay", std::ios::binary);
   buffer.load(train_in);
   std::ifstream demo_in(dir / "demo.replay", std::ios::binary);

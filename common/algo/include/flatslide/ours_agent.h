@@ -108,6 +108,8 @@ class OursAgent {
   SetNet& critic(int i) { return i == 0 ? q1_ : q2_; }
 
  private:
+  // The Q-TD3 baseline (qtd3_agent.h) reuses these networks and steps.
+  friend class QTd3Agent;
   void critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const;
   // a = tanh(u) for the actor's raw output u (2 x n).
   static nn::Mat<float> squash(const nn::CRef<float>& u);

@@ -29,6 +29,11 @@ struct EpisodeMeta {
 Transition one_step_transition(const StateRecord& before, const SlideAction& action,
                                const StepResult& result, const EpisodeMeta& meta, int step,
                                double gamma);
+// The same for a press-and-drag action (ArbitraryTD3; transition.h):
+// action.is_press set, chosen = {result.primitive.pressed_object, d, theta}.
+Transition one_step_transition(const StateRecord& before, const PressAction& action,
+                               const StepResult& result, const EpisodeMeta& meta, int step,
+                               double gamma);
 
 // Folds the 1-step transitions of one episode, pushed in step order, into
 // N-step transitions. The transition starting at step t spans
@@ -91,6 +96,8 @@ class EpisodeRecorder {
   // outcome. Throws std::logic_error before begin() or after the episode
   // ended.
   void observe(const SlideAction& action, const StepResult& result);
+  // The same for a press-and-drag step (SlideEnv::step(PressAction)).
+  void observe(const PressAction& action, const StepResult& result);
   // Flushes the pending transitions of an episode stopped before its end.
   void finish();
 
@@ -103,6 +110,7 @@ class EpisodeRecorder {
   const std::string& last_drop_reason() const { return last_drop_reason_; }
 
  private:
+  void push(const Transition& one_step, const StepResult& result);
   void emit(std::vector<Transition>& completed);
 
   double gamma_;

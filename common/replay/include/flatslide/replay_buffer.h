@@ -95,7 +95,8 @@ class ReplayBuffer {
   const ReplayRng& rng() const { return rng_; }
 
   // Snapshot (src/snapshot.cc), all integers little-endian:
-  //   "FSREPLAY" (8 bytes), u32 version (1),
+  //   "FSREPLAY" (8 bytes), u32 version (1; 2 when a record is a press,
+  //   each record then ending with its press fields: src/snapshot.cc),
   //   limiter counters (3 x i64: inserts, deletes = evictions, samples),
   //   generator state (u32 length + text), u64 count,
   //   count records (fields in declaration order; doubles as their 8 raw

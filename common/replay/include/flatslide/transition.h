@@ -51,10 +51,18 @@ Scene to_scene(const StateRecord& state);
 std::vector<ObjectState> states(const StateRecord& state);
 
 // The action as the policy chose it and what the simulator made of it.
+//
+// The ArbitraryTD3 baseline acts with the press-and-drag primitive instead
+// (PressAction: an arbitrary table point, d, theta). Its transitions set
+// is_press, keep the policy's output in `press`, and chosen = {the object
+// under the pad (PrimitiveReport::pressed_object, -1 for none), d, theta}.
+// Snapshots store these fields from version 2 on (replay_buffer.h).
 struct ActionRecord {
   SlideAction chosen;             // (k, d m, theta rad), as the policy output it
   double executed_distance = 0;   // m, PrimitiveReport::executed_distance
   bool executed = false;          // false: the simulator rejected it
+  bool is_press = false;          // a press-and-drag primitive (ArbitraryTD3)
+  PressAction press;              // its (c_x, c_y) m table frame, d m, theta rad
 };
 
 // A transition from `state` over n_steps env steps to `next`.
@@ -86,7 +94,8 @@ struct Transition {
 // Empty when `t` may be stored, else a sentence naming the first bad field:
 // a non-finite number anywhere; 0 or more than kMaxObjects objects; state and
 // next with different object counts, shapes or target flags; an unknown shape
-// kind or a non-positive size; action.chosen.object outside [0, objects);
+// kind or a non-positive size; action.chosen.object outside [0, objects)
+// ([-1, objects) for a press);
 // n_steps < 1; discount outside [0, 1], non-zero when terminal; terminal and
 // truncated both set; step or actor_id negative.
 std::string validate(const Transition& t);

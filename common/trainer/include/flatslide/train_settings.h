@@ -15,7 +15,10 @@ namespace flatslide {
 
 struct TrainSettings {
   TrainerConfig trainer;
-  OursConfig agent;
+  OursConfig agent;               // section agent: the TD3 settings every algorithm uses
+  Algorithm algorithm = Algorithm::kOurs;  // agent.algorithm
+  BaselineConfig baseline;        // agent.max_objects, agent.baseline_*_hidden
+  AgentConfig agent_config() const { return {algorithm, agent, baseline}; }
   ReplayConfig replay;
   ObservationConfig observation;
 };

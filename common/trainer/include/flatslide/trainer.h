@@ -18,6 +18,7 @@
 #include <functional>
 #include <string>
 
+#include "flatslide/agent.h"
 #include "flatslide/app_config.h"
 #include "flatslide/curriculum.h"
 #include "flatslide/ours_agent.h"
@@ -77,7 +78,12 @@ struct EvalResult {
 
 class InProcessTrainer {
  public:
+  // The paper's method.
   InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer, const OursConfig& agent,
+                   const ObservationConfig& observation, const ReplayConfig& replay);
+  // Any algorithm (agent.h). Throws std::invalid_argument when a scene can
+  // have more objects than a flat baseline's max_objects.
+  InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer, const AgentConfig& agent,
                    const ObservationConfig& observation, const ReplayConfig& replay);
   ~InProcessTrainer();
   // Runs to env_steps; returns the last evaluation.
@@ -87,7 +93,10 @@ class InProcessTrainer {
   EvalResult evaluate(int episodes, int objects, int targets, uint64_t seed);
   // Greedy evaluation on every scene of a suite file.
   EvalResult evaluate_suite(const std::string& path);
+  // The paper's agent; throws std::logic_error when another algorithm runs.
   OursAgent& agent();
+  // The agent of whichever algorithm runs.
+  Agent& learner();
   // Writes a checkpoint now (see TrainerConfig::checkpoint_every_steps).
   void save_checkpoint();
 

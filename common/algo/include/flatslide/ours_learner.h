@@ -1,0 +1,43 @@
+// The paper's method behind the Agent interface (agent.h): an OursAgent with
+// its own ObservationBuilder and BatchBuilder. Acting and updating are those
+// of AgentPolicy + BatchBuilder + OursAgent::update, call for call, so a run
+// through this adapter equals one through those classes; the checkpoint is
+// OursAgent::save's (unchanged layout).
+#pragma once
+
+#include "flatslide/agent.h"
+#include "flatslide/batch_builder.h"
+
+namespace flatslide {
+
+class OursLearner : public Agent {
+ public:
+  OursLearner(const OursConfig& config, const ObservationConfig& observation,
+              const WorkspaceConfig& workspace, const TaskConfig& task,
+              const PrimitiveConfig& bounds)
+      : obs_(observation, workspace, task), agent_(obs_.object_dim(), config, bounds),
+        builder_(obs_, agent_) {}
+
+  Algorithm algorithm() const override { return Algorithm::kOurs; }
+  AgentAction act(const SlideEnv& env, const Exploration& explore,
+                  std::mt19937_64& rng) override;
+  UpdateStats update(const std::vector<Transition>& batch, std::mt19937_64& rng) override {
+    builder_.build(batch, batch_);
+    return agent_.update(batch_, rng);
+  }
+  void save(const std::filesystem::path& dir) override { agent_.save(dir); }
+  void load(const std::filesystem::path& dir) override { agent_.load(dir); }
+  int64_t updates() const override { return agent_.updates(); }
+
+  OursAgent& ours() { return agent_; }
+  ObservationBuilder& observations() { return obs_; }
+
+ private:
+  ObservationBuilder obs_;
+  OursAgent agent_;
+  BatchBuilder builder_;
+  AgentBatch batch_;
+  std::vector<float> columns_;
+};
+
+}  // namespace flatslide

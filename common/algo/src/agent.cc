@@ -1,0 +1,83 @@
+// Algorithm names, the agent factory, the Ours adapter's act (agent.h,
+// ours_learner.h).
+#include "flatslide/agent.h"
+
+#include <array>
+#include <stdexcept>
+
+#include "flatslide/arbitrary_td3_agent.h"
+#include "flatslide/ours_learner.h"
+#include "flatslide/pdqn_agent.h"
+#include "flatslide/qtd3_agent.h"
+
+namespace flatslide {
+
+namespace {
+constexpr std::array<std::string_view, 5> kNames = {"ours", "pdqn", "mpdqn", "qtd3",
+                                                    "arbitrary_td3"};
+}  // namespace
+
+std::string_view algorithm_name(Algorithm a) { return kNames.at(static_cast<size_t>(a)); }
+
+std::optional<Algorithm> parse_algorithm(std::string_view name) {
+  for (size_t i = 0; i < kNames.size(); ++i) {
+    if (kNames[i] == name) return static_cast<Algorithm>(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<AgentAction> Agent::random_action(const SlideEnv&, std::mt19937_64&) {
+  return std::nullopt;
+}
+
+std::unique_ptr<Agent> make_agent(const AgentConfig& c, const ObservationConfig& observation,
+                                  const WorkspaceConfig& workspace, const TaskConfig& task,
+                                  const PrimitiveConfig& bounds) {
+  switch (c.algorithm) {
+    case Algorithm::kOurs:
+      return std::make_unique<OursLearner>(c.ours, observation, workspace, task, bounds);
+    case Algorithm::kPdqn:
+    case Algorithm::kMpdqn:
+      return std::make_unique<PdqnAgent>(c, observation, workspace, task, bounds,
+                                         c.algorithm == Algorithm::kMpdqn);
+    case Algorithm::kQtd3:
+      return std::make_unique<QTd3Agent>(c, observation, workspace, task, bounds);
+    case Algorithm::kArbitraryTd3:
+      return std::make_unique<ArbitraryTd3Agent>(c, observation, workspace, task, bounds);
+  }
+  throw std::invalid_argument("unknown algorithm");
+}
+
+StepResult step_env(SlideEnv& env, const AgentAction& action) {
+  return action.press ? env.step(*action.press) : env.step(action.slide);
+}
+
+EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<Scene>& scenes,
+                                uint64_t first_seed) {
+  EpisodeTally t;
+  std::mt19937_64 rng;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    env.reset(scenes[i]);
+    rng.seed(first_seed + i);
+    while (!env.done()) step_env(env, agent.act(env, Exploration{}, rng));
+    ++t.episodes;
+    t.successes += env.end() == EpisodeEnd::kSuccess ? 1 : 0;
+    t.falls += env.end() == EpisodeEnd::kFell ? 1 : 0;
+    t.actions += env.steps();
+  }
+  return t;
+}
+
+AgentAction OursLearner::act(const SlideEnv& env, const Exploration& explore,
+                             std::mt19937_64& rng) {
+  // As AgentPolicy::act.
+  const int n = static_cast<int>(env.states().size());
+  columns_.resize(static_cast<size_t>(n) * obs_.object_dim());
+  obs_.build(env.scene(), env.states(), columns_.data());
+  const ActionChoice c = agent_.act(columns_.data(), n, explore, rng);
+  AgentAction out;
+  if (c.object >= 0) out.slide = agent_.to_slide(c);
+  return out;
+}
+
+}  // namespace flatslide
