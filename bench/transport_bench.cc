@@ -27,7 +27,8 @@
 //     received (transitions, batches, results, inserts, lost / duplicate
 //     batches) and the run fails unless it equals what was published.
 //     The two runs alternate in chunks of 100 steps (each timed on its
-//     own), so both see the same load from other processes on this host.
+//     own; ABBA order), so both see the same load from other processes on
+//     this host.
 //     MuJoCo stepping dominates both figures; their ratio is the cost of
 //     distribution seen by an actor (write() + validate + serialisation,
 //     and the replay process competing for the same cores).
@@ -498,12 +499,16 @@ ActorResult actor_phase(const TransportConfig& base, const Options& o) {
   InProcessActor local(app);  // after the forks: the children need not copy it
   recv_i64(replay.from, 60);
   recv_i64(actor.from, 60);
-  // Alternate chunks, so both runs see the same load from other processes.
-  for (int done = 0; done < o.actor_steps; done += kChunkSteps) {
+  // Alternate chunks, so both runs see the same load from other processes;
+  // who goes first alternates too (ABBA): the second of a pair runs the same
+  // code and episodes right after the first (shared library text, warm
+  // caches and branch predictors) and measured up to 10% faster.
+  for (int done = 0, k = 0; done < o.actor_steps; done += kChunkSteps, ++k) {
     const int n = std::min(kChunkSteps, o.actor_steps - done);
-    local.run_chunk(n);
+    if (k % 2 == 0) local.run_chunk(n);
     send_i64(actor.to, n);
     recv_doubles(actor.from);
+    if (k % 2 == 1) local.run_chunk(n);
   }
   send_i64(actor.to, 0);
   const std::vector<double> a = recv_doubles(actor.from);

@@ -34,13 +34,13 @@ replay:
 learner:
   batch_size: 128                # transitions per update
   publish_every_updates: 50      # K, weights published every K updates
-  checkpoint_every_updates: 2000 # count, checkpoint (and replay snapshot) period; 0 = on stop only
+  checkpoint_every_updates: 5000 # count, checkpoint (and replay snapshot) period; 0 = on stop only
   max_updates: 0                 # count, stop after this many (0 = until stopped)
   broadcast_every_episodes: 10   # count, curriculum state published at least this often
   log_every_updates: 200         # count, "update" lines in metrics.jsonl
 
 evaluator:
-  every_versions: 40             # E, evaluate weight versions E, 2E, 3E, ...
+  every_versions: 100            # E, evaluate weight versions E, 2E, 3E, ...
   suites: [r3, r6, r9, c3, c6, c9]  # names of deploy/suites/*.yaml
   suites_dir: "deploy/suites"    # relative to the repository root unless absolute
   episodes_per_suite: 20         # count, first scenes of each suite (0 = every scene)

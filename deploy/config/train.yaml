@@ -49,7 +49,7 @@ agent:                           # the learner; TD3 settings below serve every a
   actor_head: [128]              # widths, policy head
   critic_encoder: [128, 128]     # widths, per-object encoder of each critic
   critic_head: [128]             # widths, critic head
-  layer_norm: false              # bool, LayerNorm after every hidden layer
+  layer_norm: true               # bool, LayerNorm after every hidden layer
   preact_penalty: 0.01           # unitless, mean(u^2) weight keeping tanh(u) unsaturated
   actor_lr: 0.0003               # Adam learning rate of the policy
   critic_lr: 0.0003              # Adam learning rate of the critics
@@ -64,7 +64,7 @@ replay:                          # train buffer B_t and demo buffer B_d
   capacity_transitions: 200000   # count, per buffer
   capacity_bytes: 536870912      # bytes (512 MiB), per buffer
   demo_fraction: 0.25            # fraction of every batch from B_d (when it holds demos)
-  n_step: 1                      # count, steps of the n-step return
+  n_step: 3                      # count, steps of the n-step return
   gamma: 0.95                    # unitless, discount per step
 
 observation:                     # what the networks see of an object

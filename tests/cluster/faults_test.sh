@@ -14,7 +14,9 @@ id=$$
 domain=$((1 + (id + 101) % 232))
 dir=$(mktemp -d /tmp/flatslide_faults.XXXXXX)
 declare -A pid
-cleanup() {
+cleanup() {  # SIGINT first: a process that exits cleanly removes its /dev/shm segment
+  for p in "${pid[@]}"; do kill -INT "$p" 2>/dev/null; done
+  sleep 2
   for p in "${pid[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
   rm -rf "$dir"
 }

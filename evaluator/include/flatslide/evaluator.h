@@ -24,7 +24,7 @@
 namespace flatslide {
 
 struct EvaluatorConfig {
-  int every_versions = 20;             // E: evaluate weight versions E, 2E, 3E, ...
+  int every_versions = 100;            // E: evaluate weight versions E, 2E, 3E, ...
   std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};  // names in suites_dir
   std::string suites_dir = "deploy/suites";  // relative to the repository root unless absolute
   int episodes_per_suite = 20;         // the suite's first scenes (0: every scene)

@@ -50,9 +50,11 @@ struct OursConfig {
   // The actor's head is linear; the agent squashes it, a = tanh(u), and adds
   // preact_penalty * mean(u^2) to the actor loss so u stays where tanh has a
   // gradient (a saturated tanh froze d at d_min in early runs).
-  SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/false};
+  // LayerNorm on by default: the one-object runs of docs/learning.md learned
+  // to 94% with it, and without it stalled below 50%.
+  SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true};
   double preact_penalty = 1e-2;
-  SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false};
+  SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true};
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
   double tau = 0.005;            // Polyak factor of the target networks

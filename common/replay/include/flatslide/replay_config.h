@@ -35,7 +35,7 @@ struct ReplayConfig {
 
   // N-step returns: a transition spans up to n_step env steps (>= 1) and
   // carries sum_i gamma^i r_i and discount gamma^n (0 when terminal).
-  int n_step = 1;
+  int n_step = 3;  // 3: the setting of the best measured runs (docs/learning.md)
   double gamma = 0.95;                              // in [0, 1]
 
   // Seed of the buffers' sampling generators (the train buffer uses seed,
