@@ -145,33 +145,20 @@ struct ActorProcess {
   }
 };
 
-void help() {
-  std::printf(
-      "usage: actor [options]\n\n"
+constexpr const char* kDescription =
       "One actor of the distributed system: runs MuJoCo episodes whose object count\n"
       "follows the learner's curriculum, publishes transitions and episode results,\n"
       "follows the weights topic (random policy until the first weights arrive).\n"
-      "Waits while no replay service is matched or the replay asks actors to pause.\n\n%s\n",
-      process_args_help().c_str());
-}
+      "Waits while no replay service is matched or the replay asks actors to pause.";
 
 }  // namespace
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
   using namespace flatslide;
-  ProcessArgs a;
-  if (!parse_process_args("actor", argc, argv, a)) return 2;
-  if (a.help) {
-    help();
-    return 0;
-  }
-  try {
-    install_stop_handlers();
-    ActorProcess p(load_process_settings(a), a.id);
-    return p.run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "actor: %s\n", e.what());
-    return 1;
-  }
+  return process_main("actor", argc, argv, kDescription,
+                      [](const ProcessArgs& a, ClusterSettings&& s) {
+                        ActorProcess p(std::move(s), a.id);
+                        return p.run();
+                      });
 }

@@ -69,32 +69,19 @@ struct EvaluatorProcess {
   }
 };
 
-void help() {
-  std::printf(
-      "usage: evaluator [options]\n\n"
+constexpr const char* kDescription =
       "Scores the live policy greedily on the configured suites (evaluator.suites,\n"
       "evaluator.episodes_per_suite scenes each) every evaluator.every_versions\n"
-      "weight versions; writes RUN_DIR/evals.jsonl and publishes each result.\n\n%s\n",
-      process_args_help().c_str());
-}
+      "weight versions; writes RUN_DIR/evals.jsonl and publishes each result.";
 
 }  // namespace
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
   using namespace flatslide;
-  ProcessArgs a;
-  if (!parse_process_args("evaluator", argc, argv, a)) return 2;
-  if (a.help) {
-    help();
-    return 0;
-  }
-  try {
-    install_stop_handlers();
-    EvaluatorProcess p(load_process_settings(a));
-    return p.run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "evaluator: %s\n", e.what());
-    return 1;
-  }
+  return process_main("evaluator", argc, argv, kDescription,
+                      [](const ProcessArgs&, ClusterSettings&& s) {
+                        EvaluatorProcess p(std::move(s));
+                        return p.run();
+                      });
 }

@@ -163,34 +163,21 @@ struct LearnerProcess {
   }
 };
 
-void help() {
-  std::printf(
-      "usage: learner [options]\n\n"
+constexpr const char* kDescription =
       "The learner: requests minibatches from the replay service, updates the\n"
       "paper's networks (TD3, weight sharing), publishes weights every K updates\n"
       "and the curriculum state, writes RUN_DIR/metrics.jsonl and checkpoints to\n"
       "RUN_DIR/checkpoint (asking the replay to snapshot with it); --resume\n"
-      "continues from it.\n\n%s\n",
-      process_args_help().c_str());
-}
+      "continues from it.";
 
 }  // namespace
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
   using namespace flatslide;
-  ProcessArgs a;
-  if (!parse_process_args("learner", argc, argv, a)) return 2;
-  if (a.help) {
-    help();
-    return 0;
-  }
-  try {
-    install_stop_handlers();
-    LearnerProcess p(load_process_settings(a), a.id);
-    return p.run(a.resume);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "learner: %s\n", e.what());
-    return 1;
-  }
+  return process_main("learner", argc, argv, kDescription,
+                      [](const ProcessArgs& a, ClusterSettings&& s) {
+                        LearnerProcess p(std::move(s), a.id);
+                        return p.run(a.resume);
+                      });
 }

@@ -195,33 +195,20 @@ struct ReplayProcess {
   }
 };
 
-void help() {
-  std::printf(
-      "usage: replay [options]\n\n"
+constexpr const char* kDescription =
       "The replay service: train buffer B_t and demo buffer B_d (expert\n"
       "demonstrations recorded at a fresh start), the samples-per-insert rate\n"
       "limiter, sample replies to the learner. Snapshots to RUN_DIR/replay when the\n"
-      "learner checkpoints and on stop; --resume loads it.\n\n%s\n",
-      process_args_help().c_str());
-}
+      "learner checkpoints and on stop; --resume loads it.";
 
 }  // namespace
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
   using namespace flatslide;
-  ProcessArgs a;
-  if (!parse_process_args("replay", argc, argv, a)) return 2;
-  if (a.help) {
-    help();
-    return 0;
-  }
-  try {
-    install_stop_handlers();
-    ReplayProcess p(load_process_settings(a));
-    return p.run(a.resume);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "replay: %s\n", e.what());
-    return 1;
-  }
+  return process_main("replay", argc, argv, kDescription,
+                      [](const ProcessArgs& a, ClusterSettings&& s) {
+                        ReplayProcess p(std::move(s));
+                        return p.run(a.resume);
+                      });
 }

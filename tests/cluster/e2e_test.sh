@@ -13,14 +13,9 @@ build=${1:?usage: e2e_test.sh BUILD_DIR}
 id=$$
 domain=$((1 + (id + 53) % 232))
 dir=$(mktemp -d /tmp/flatslide_e2e.XXXXXX)
-declare -A pid
-cleanup() {  # SIGINT first: a process that exits cleanly removes its /dev/shm segment
-  for p in "${pid[@]}"; do kill -INT "$p" 2>/dev/null; done
-  sleep 2
-  for p in "${pid[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
-  rm -rf "$dir"
-}
-trap cleanup EXIT
+name=e2e_test
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 cat >"$dir/cluster.yaml" <<YAML
 run_dir: "$dir/run"
 transport: {domain_id: $domain, topic_prefix: "e2e$id"}
@@ -28,15 +23,6 @@ replay: {demo_episodes: 4, samples_per_insert: 8, tolerance: 256, min_size_to_sa
 learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 0}
 evaluator: {every_versions: 3, suites: [r3], episodes_per_suite: 2}
 YAML
-export OMP_NUM_THREADS=1
-start() {  # start NAME PROGRAM ARGS...
-  local name=$1; shift
-  "$@" --cluster-config "$dir/cluster.yaml" >>"$dir/$name.log" 2>&1 &
-  pid[$name]=$!
-}
-stop() { kill -INT "${pid[$1]}"; wait "${pid[$1]}"; unset "pid[$1]"; }
-monitor() { "$build/tools/monitor" --cluster-config "$dir/cluster.yaml" --log-lines --timeout 90 "$@" 2>&1 | tail -n 1; return "${PIPESTATUS[0]}"; }
-fail() { echo "e2e_test: FAILED: $*"; for f in "$dir"/*.log; do echo "--- $f"; tail -n 8 "$f"; done; exit 1; }
 
 start replay "$build/replay/replay"
 start learner "$build/learner/learner"

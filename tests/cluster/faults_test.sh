@@ -13,29 +13,16 @@ build=${1:?usage: faults_test.sh BUILD_DIR}
 id=$$
 domain=$((1 + (id + 101) % 232))
 dir=$(mktemp -d /tmp/flatslide_faults.XXXXXX)
-declare -A pid
-cleanup() {  # SIGINT first: a process that exits cleanly removes its /dev/shm segment
-  for p in "${pid[@]}"; do kill -INT "$p" 2>/dev/null; done
-  sleep 2
-  for p in "${pid[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
-  rm -rf "$dir"
-}
-trap cleanup EXIT
+name=faults_test
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 cat >"$dir/cluster.yaml" <<YAML
 run_dir: "$dir/run"
 transport: {domain_id: $domain, discovery: multicast, shared_memory: true, topic_prefix: "faults$id"}
 replay: {demo_episodes: 4, samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
 learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 40}
 YAML
-export OMP_NUM_THREADS=1
-start() {  # start NAME PROGRAM ARGS...
-  local name=$1; shift
-  "$@" --cluster-config "$dir/cluster.yaml" >>"$dir/$name.log" 2>&1 &
-  pid[$name]=$!
-}
-monitor() { "$build/tools/monitor" --cluster-config "$dir/cluster.yaml" --log-lines --timeout 90 "$@" 2>&1 | tail -n 1; return "${PIPESTATUS[0]}"; }
 updates() { grep -o '"updates":[0-9]*' "$dir/run/metrics.jsonl" | tail -n 1 | cut -d: -f2; }
-fail() { echo "faults_test: FAILED: $*"; for f in "$dir"/*.log; do echo "--- $f"; tail -n 6 "$f"; done; exit 1; }
 
 start replay "$build/replay/replay"
 start learner "$build/learner/learner"

@@ -117,6 +117,24 @@ ClusterSettings load_process_settings(const ProcessArgs& a) {
   return s;
 }
 
+int process_main(const char* name, int argc, char** argv, const char* description,
+                 const std::function<int(const ProcessArgs&, ClusterSettings&&)>& run) {
+  ProcessArgs a;
+  if (!parse_process_args(name, argc, argv, a)) return 2;
+  if (a.help) {
+    std::printf("usage: %s [options]\n\n%s\n\n%s\n", name, description,
+                process_args_help().c_str());
+    return 0;
+  }
+  try {
+    install_stop_handlers();
+    return run(a, load_process_settings(a));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    return 1;
+  }
+}
+
 std::string process_args_help() {
   return "  --config FILE          the world (default deploy/config/default.yaml)\n"
          "  --train-config FILE    networks, replay, observation, curriculum\n"

@@ -34,37 +34,6 @@ ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
   return r;
 }
 
-// The curriculum's state as lines of trainer.txt (the generator last, on a
-// line of its own: its text has spaces).
-void write_curriculum(std::ostream& out, const CurriculumState& s) {
-  out << "curriculum " << s.mu << ' ' << s.paper_targets << ' ' << s.zeta << ' ' << s.epsilon
-      << ' ' << s.delta << ' ' << s.episodes << ' ' << s.window_objects.size();
-  for (size_t i = 0; i < s.window_objects.size(); ++i) {
-    out << ' ' << s.window_objects[i] << ' ' << (s.window_successes[i] ? 1 : 0);
-  }
-  out << "\n" << s.rng << "\n";
-}
-
-CurriculumState read_curriculum(std::istream& in, const std::string& file) {
-  CurriculumState s;
-  std::string key;
-  size_t n = 0;
-  if (!(in >> key >> s.mu >> s.paper_targets >> s.zeta >> s.epsilon >> s.delta >> s.episodes >>
-        n) ||
-      key != "curriculum" || n > 100000) {
-    throw std::runtime_error(file + ": expected the curriculum state");
-  }
-  for (size_t i = 0; i < n; ++i) {
-    int objects = 0, success = 0;
-    if (!(in >> objects >> success)) throw std::runtime_error(file + ": truncated curriculum");
-    s.window_objects.push_back(objects);
-    s.window_successes.push_back(success != 0);
-  }
-  in >> std::ws;
-  std::getline(in, s.rng);
-  return s;
-}
-
 std::filesystem::path checkpoint_path(const std::string& out_dir) {
   const std::filesystem::path dir = std::filesystem::path(out_dir) / "checkpoint";
   if (!std::filesystem::exists(dir) && std::filesystem::exists(dir.string() + ".old")) {
@@ -362,7 +331,7 @@ void InProcessTrainer::Impl::save(const std::filesystem::path& dir) {
       << "env_steps " << env_steps << "\nepisodes " << episodes << "\nupdates " << updates
       << "\nupdates_due " << updates_due << "\ncarry " << sampler.carry()
       << "\nrejected " << rejected_transitions << "\nupdate_rng " << update_rng << "\n";
-  if (curriculum) write_curriculum(out, curriculum->state());
+  if (curriculum) write_curriculum_state(out, curriculum->state());
   if (!out) throw std::runtime_error("cannot write " + (dir / "trainer.txt").string());
 }
 
@@ -386,7 +355,7 @@ void InProcessTrainer::Impl::load(const std::filesystem::path& dir) {
   read("carry", carry);
   read("rejected", rejected_transitions);
   read("update_rng", update_rng);
-  if (curriculum) curriculum->restore(read_curriculum(in, (dir / "trainer.txt").string()));
+  if (curriculum) curriculum->restore(read_curriculum_state(in, (dir / "trainer.txt").string()));
   agent->load(dir / "agent");
   std::ifstream train_in(dir / "train.replay", std::ios::binary);
   buffer.load(train_in);
