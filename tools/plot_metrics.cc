@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <deque>
 #include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -33,11 +34,29 @@ struct Curve {
   std::string label;
 };
 
+// The text after "key":" in a flat JSON line, up to the closing quote.
+std::string string_field(const std::string& line, const std::string& key) {
+  const std::string k = "\"" + key + "\":\"";
+  const size_t at = line.find(k);
+  if (at == std::string::npos) return "";
+  const size_t end = line.find('"', at + k.size());
+  return line.substr(at + k.size(), end == std::string::npos ? std::string::npos : end - at - k.size());
+}
+
 struct Series {
   Curve train{{}, {200, 120, 40}, "training episodes (success, rolling 100)"};
-  Curve eval{{}, {40, 40, 200}, "greedy evaluation (success)"};
+  // Greedy evaluations, one curve per suite ("" for the trainer's own scenes).
+  std::map<std::string, Curve> evals;
+  // The curriculum's mean object count mu, drawn on the right axis (0-10).
+  Curve mu{{}, {60, 160, 60}, "curriculum mu (objects, right axis)"};
   double max_steps = 1;
 };
+
+cv::Scalar suite_colour(size_t i) {
+  static const cv::Scalar palette[] = {{40, 40, 200}, {180, 60, 160}, {200, 160, 0},
+                                       {0, 120, 220}, {120, 80, 40}, {100, 100, 100}};
+  return palette[i % 6];
+}
 
 Series read_series(const std::string& path) {
   std::ifstream in(path);
@@ -59,10 +78,22 @@ Series read_series(const std::string& path) {
         recent.pop_front();
       }
       s.train.points.push_back({steps, 100.0 * wins / recent.size()});
+      const double mu = number_field(line, "curriculum/mu");
+      if (mu > 0 && (s.mu.points.empty() || s.mu.points.back().y != 10.0 * mu)) {
+        if (!s.mu.points.empty()) s.mu.points.push_back({steps, s.mu.points.back().y});
+        s.mu.points.push_back({steps, 10.0 * mu});  // 10% per object on the right axis
+      }
     } else if (has(line, "\"type\":\"eval\"")) {
-      s.eval.points.push_back({steps, 100.0 * number_field(line, "success_rate")});
+      const std::string suite = string_field(line, "suite");
+      auto [it, fresh] = s.evals.try_emplace(suite);
+      if (fresh) {
+        it->second.colour = suite_colour(s.evals.size() - 1);
+        it->second.label = "greedy evaluation" + (suite.empty() ? "" : " " + suite) + " (success)";
+      }
+      it->second.points.push_back({steps, 100.0 * number_field(line, "success_rate")});
     }
   }
+  if (!s.mu.points.empty()) s.mu.points.push_back({s.max_steps, s.mu.points.back().y});
   return s;
 }
 
@@ -86,13 +117,23 @@ void draw(const Series& s, const std::string& title, const std::string& out) {
   cv::putText(img, "environment steps", {w / 2 - 70, h - 15}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
               {60, 60, 60}, 1, cv::LINE_AA);
   cv::putText(img, title, {left, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {20, 20, 20}, 1, cv::LINE_AA);
+  if (!s.mu.points.empty()) {
+    for (int n = 0; n <= 10; n += 2) {
+      cv::putText(img, std::to_string(n), px({s.max_steps, 10.0 * n}) + cv::Point(8, 5),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.45, s.mu.colour, 1, cv::LINE_AA);
+    }
+  }
+  std::vector<const Curve*> curves = {&s.train};
+  for (const auto& [suite, c] : s.evals) curves.push_back(&c);
+  if (!s.mu.points.empty()) curves.push_back(&s.mu);
   int legend_y = top + 15;
-  for (const Curve* c : {&s.train, &s.eval}) {
+  for (const Curve* c : curves) {
+    const bool dots = c != &s.train && c != &s.mu;
     for (size_t i = 1; i < c->points.size(); ++i) {
       cv::line(img, px(c->points[i - 1]), px(c->points[i]), c->colour, 2, cv::LINE_AA);
     }
     for (const auto& p : c->points) {
-      if (c == &s.eval) cv::circle(img, px(p), 4, c->colour, cv::FILLED, cv::LINE_AA);
+      if (dots) cv::circle(img, px(p), 4, c->colour, cv::FILLED, cv::LINE_AA);
     }
     cv::line(img, {left + 15, legend_y}, {left + 45, legend_y}, c->colour, 2);
     cv::putText(img, c->label, {left + 55, legend_y + 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
@@ -111,8 +152,10 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::puts("usage: plot_metrics METRICS.jsonl [--out FILE.png] [--title TEXT]\n"
-                "Draws training success (rolling mean of 100 episodes) and greedy\n"
-                "evaluation success against environment steps.");
+                "Draws training success (rolling mean of 100 episodes), greedy\n"
+                "evaluation success (one curve per suite) and, when the run had a\n"
+                "curriculum, its mean object count mu against environment steps.\n"
+                "Reads the in-process trainer's and the distributed learner's metrics.");
       return 0;
     }
     if ((a == "--out" || a == "--title") && i + 1 < argc) {
