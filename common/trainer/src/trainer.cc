@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "flatslide/ours_learner.h"
+#include "flatslide/demo_start.h"
 #include "flatslide/expert.h"
 #include "flatslide/mixed_sampler.h"
 #include "flatslide/random_policy.h"
@@ -102,6 +103,24 @@ struct InProcessTrainer::Impl {
 
   std::optional<CurriculumController> curriculum;
   EpisodePlan plan;  // this episode's object and target counts
+  bool demo_start = false;  // this episode started from a demonstration state
+  ScriptedExpert start_expert;  // runs the demonstrations of demo-state starts
+
+  // Resets `env` for the next episode: a random scene, or with the
+  // curriculum's demo_start a state on the expert's demonstration of it
+  // (demo_start.h; the same reading as the distributed actors').
+  void begin_training_episode() {
+    const Scene scene = training_scene(static_cast<uint64_t>(episodes));
+    demo_start = false;
+    if (plan.demo_start) {
+      const uint64_t seed = derive_seed(app.seed ^ 0xD5A7, static_cast<uint64_t>(episodes));
+      if (auto start = demonstration_start(env, start_expert, scene, seed, /*max_back=*/3)) {
+        env.reset(start->state);
+        demo_start = true;
+      }
+    }
+    if (!demo_start) env.reset(scene);
+  }
 
   Scene training_scene(uint64_t episode) {
     plan = curriculum ? curriculum->plan_episode() : EpisodePlan{tc.objects, tc.targets, false};
@@ -206,7 +225,8 @@ void InProcessTrainer::Impl::log_episode() {
   if (recent.size() > 100) recent.pop_front();
   metrics.episode(env_steps, episodes, plan.objects, plan.targets, env.steps(),
                   std::string(episode_end_name(env.end())), curriculum ? curriculum->mu() : 0);
-  if (curriculum) curriculum->report(plan.objects, success);
+  // Demo-state starts measure the easier sub-task: zeta counts random starts only.
+  if (curriculum && !demo_start) curriculum->report(plan.objects, success);
 }
 
 void InProcessTrainer::Impl::progress(bool final) {
@@ -262,8 +282,8 @@ EvalResult InProcessTrainer::run() {
                       s.tc.eval_every_steps;
   int64_t next_checkpoint = s.env_steps + s.tc.checkpoint_every_steps;
   while (s.env_steps < s.tc.env_steps) {
-    s.env.reset(s.training_scene(s.episodes));
-    s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, false});
+    s.begin_training_episode();
+    s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, s.demo_start});
     s.episode_rng.seed(derive_seed(s.app.seed + 1, s.episodes));
     // The last episode is completed: every checkpoint is at an episode end.
     while (!s.env.done()) {

@@ -42,8 +42,7 @@ struct TrainerConfig {
   int64_t log_every_updates = 200;
   // Scripted-expert episodes recorded into the demo buffer B_d before
   // training (Algorithm 1 line 4); batches then draw ReplayConfig::
-  // demo_fraction from it. 0: no demonstrations (the demo-state starts and
-  // the curriculum of Algorithm 1 are issue 5).
+  // demo_fraction from it. 0: no demonstrations.
   int demo_episodes = 0;
   // A suite file (deploy/suites/r3.yaml, ...) the final evaluation also runs
   // on, every scene of it; "" for none.
@@ -60,9 +59,10 @@ struct TrainerConfig {
   // Algorithm 1's curriculum (common/curriculum): each episode's object and
   // target counts and the exploration (epsilon, delta) come from the
   // controller instead of objects/targets and explore_*; its state is part
-  // of the checkpoint. Demo-state starts are not built yet: the controller's
-  // demo_start is ignored. With demo_episodes, the demonstrations are spread
-  // over min_objects ... max_objects.
+  // of the checkpoint. With the controller's demo_start, an episode starts
+  // from a state on the expert's demonstration of its scene (demo_start.h);
+  // such episodes are not reported to the controller. With demo_episodes,
+  // the demonstrations are spread over min_objects ... max_objects.
   bool curriculum = false;
   CurriculumConfig curriculum_config;
   std::string out_dir = "runs/latest";
