@@ -38,6 +38,20 @@ struct EvaluatorCore::Impl {
   int64_t round_updates = 0;
   std::size_t next_suite = 0;
   uint64_t last_done = 0;
+  std::optional<protocol::WeightsPacket> waiting;  // due, arrived mid-round
+
+  bool start_round(const protocol::WeightsPacket& packet, std::string* error) {
+    try {
+      unpack_weights(packet, agent);
+    } catch (const nn::WeightsError& e) {
+      if (error) *error = e.what();
+      return false;
+    }
+    round_version = packet.version;
+    round_updates = packet.learner_updates;
+    next_suite = 0;
+    return true;
+  }
 
   Impl(const AppConfig& a, const EvaluatorConfig& c, const OursConfig& oc,
        const ObservationConfig& ob)
@@ -72,16 +86,15 @@ bool EvaluatorCore::offer(const protocol::WeightsPacket& packet, std::string* er
   Impl& s = *impl_;
   const bool due = packet.version % uint64_t(s.config.every_versions) == 0;
   if (!due || packet.version <= s.round_version || packet.version <= s.last_done) return true;
-  try {
-    unpack_weights(packet, s.agent);
-  } catch (const nn::WeightsError& e) {
-    if (error) *error = e.what();
-    return false;
+  if (s.round_version != 0) {
+    if (const std::string why = protocol::validate(packet); !why.empty()) {
+      if (error) *error = why;
+      return false;
+    }
+    s.waiting = packet;
+    return true;
   }
-  s.round_version = packet.version;
-  s.round_updates = packet.learner_updates;
-  s.next_suite = 0;
-  return true;
+  return s.start_round(packet, error);
 }
 
 std::optional<protocol::EvalReport> EvaluatorCore::run_next() {
@@ -107,6 +120,11 @@ std::optional<protocol::EvalReport> EvaluatorCore::run_next() {
   if (++s.next_suite == s.suites.size()) {
     s.last_done = s.round_version;
     s.round_version = 0;
+    if (s.waiting) {
+      const protocol::WeightsPacket next = std::move(*s.waiting);
+      s.waiting.reset();
+      s.start_round(next, nullptr);  // validated on arrival; a mismatch leaves it idle
+    }
   }
   return r;
 }

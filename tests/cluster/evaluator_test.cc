@@ -30,15 +30,21 @@ TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
   EXPECT_EQ(r3->episodes, 2);
   EXPECT_EQ(r3->weights_version, 2u);
   EXPECT_EQ(protocol::validate(*r3), "");
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v3: not due
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v4: due, waits for the round
+  ASSERT_TRUE(eval.run_next().has_value());
+  EXPECT_EQ(eval.last_evaluated_version(), 2u);
+  EXPECT_TRUE(eval.busy());  // v4's round began
+  EXPECT_EQ(eval.run_next()->weights_version, 4u);
   ASSERT_TRUE(eval.run_next().has_value());
   EXPECT_FALSE(eval.busy());
-  EXPECT_EQ(eval.last_evaluated_version(), 2u);
-  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v3: not due
+  EXPECT_EQ(eval.last_evaluated_version(), 4u);
+  ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v5: not due
   EXPECT_FALSE(eval.busy());
   std::ifstream in(dir / "evals.jsonl");
   int lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;
-  EXPECT_EQ(lines, 2);
+  EXPECT_EQ(lines, 4);
 }
 
 TEST(EvaluatorCoreTest, AMissingSuiteIsAClearError) {

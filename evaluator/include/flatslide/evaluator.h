@@ -41,7 +41,9 @@ class EvaluatorCore {
 
   // Offers the latest packet. Returns false with *error on a bad packet.
   // A version due for evaluation (see every_versions) starts a round over
-  // every suite; a newer due version arriving mid-round restarts it.
+  // every suite. One arriving mid-round waits for the round to end (only
+  // the newest such packet is kept): a slow evaluator skips versions
+  // rather than never finishing a round.
   bool offer(const protocol::WeightsPacket& packet, std::string* error);
   // Runs the next suite of the current round; nothing when idle.
   std::optional<protocol::EvalReport> run_next();
