@@ -63,8 +63,10 @@ stop_all() {
   stopping=1
   echo >&2
   echo "run_local.sh: stopping (final checkpoint and replay snapshot)" >&2
-  kill -INT "${pid[learner]}" 2>/dev/null || true
-  wait "${pid[learner]}" 2>/dev/null || true
+  if [ -n "${pid[learner]:-}" ]; then
+    kill -INT "${pid[learner]}" 2>/dev/null || true
+    wait "${pid[learner]}" 2>/dev/null || true
+  fi
   for name in "${!pid[@]}"; do kill -INT "${pid[$name]}" 2>/dev/null || true; done
   for name in "${!pid[@]}"; do wait "${pid[$name]}" 2>/dev/null || true; done
   kill -INT "$monitor" 2>/dev/null || true
@@ -80,6 +82,12 @@ while true; do
     if ! kill -0 "${pid[$name]}" 2>/dev/null; then
       status=0; wait "${pid[$name]}" || status=$?
       [ "$stopping" = 1 ] && continue
+      if [ "$name" = learner ] && [ "$status" = 0 ]; then
+        echo "run_local.sh: the learner finished (learner.max_updates reached)" >&2
+        unset "pid[learner]"
+        stop_all
+        exit 0
+      fi
       if [ $(( $(date +%s) - ${started[$name]} )) -lt 10 ]; then
         fast_failures[$name]=$(( ${fast_failures[$name]:-0} + 1 ))
       else
