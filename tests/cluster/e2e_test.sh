@@ -6,6 +6,8 @@
 #    scores a later version;
 #  - after a clean stop, what each actor published equals what the replay
 #    received from it, with no batch lost or duplicated;
+#  - weights of another architecture from a foreign publisher are refused
+#    (logged) and training goes on;
 #  - a resumed learner continues from its checkpoint's update count.
 #   tests/cluster/e2e_test.sh BUILD_DIR
 set -uo pipefail
@@ -36,6 +38,14 @@ first=$(grep -o 'first weights: v[0-9]*' "$dir/evaluator.log" | grep -o '[0-9]*$
 [ -n "$first" ] && [ "$first" -gt 1 ] || fail "the late evaluator did not get the current weights"
 grep -q 'v[0-9]* r3: success' "$dir/evaluator.log" || fail "the evaluator scored nothing"
 echo "e2e_test: late evaluator's first weights v$first; $(grep -o 'v[0-9]* r3: success.*' "$dir/evaluator.log" | head -n 1)"
+
+# A foreign publisher on the weights topic (another architecture): the
+# actors refuse its packets, log why, and training goes on.
+"$build/tests/transport/transport_probe" publish --domain "$domain" --prefix "e2e$id" --seconds 2 \
+  >"$dir/probe.log" 2>&1 || true
+grep -q 'refused weights .*architecture differs' "$dir/actor0.log" || fail "the actor took foreign weights"
+monitor --until-weights "$(( first + 3 ))" --actors 2 || fail "training stopped after the foreign weights"
+echo "e2e_test: foreign weights refused: $(grep -o 'refused weights v[0-9]*' "$dir/actor0.log" | head -n 1)"
 
 stop actor0; stop actor1
 sleep 1
