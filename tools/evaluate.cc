@@ -24,7 +24,7 @@ struct Args {
   std::string checkpoint;  // <run>/checkpoint; "" = the scripted expert
   std::string suites = "r3,r6,r9,c3,c6,c9";
   int episodes = 0;        // per suite, 0 = all
-  bool layer_norm = false;
+  bool layer_norm = OursConfig{}.actor.layer_norm;  // the default agent's
   std::string algo = "ours";
   std::string train_config;  // the run's train.yaml: agent and observation settings
   int max_objects = BaselineConfig{}.max_objects;
@@ -38,7 +38,8 @@ void print_help() {
       "\n"
       "Greedy episodes of a trained agent (the agent/ folder of a trainer checkpoint;\n"
       "--layer-norm, --algo (ours|pdqn|mpdqn|qtd3|arbitrary_td3) and --max-objects as\n"
-      "it was trained, or all of them from the run's --train-config) on the suite\n"
+      "it was trained (defaults: the default agent's, --layer-norm 1), or all of them\n"
+      "from the run's --train-config) on the suite\n"
       "files deploy/suites/<name>.yaml,\n"
       "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
       "a last JSON line with success_<suite> (percent) and actions_<suite>.");
