@@ -23,6 +23,7 @@ std::string validate(const ActorConfig& c) {
   if (!(c.explore.epsilon >= 0 && c.explore.epsilon <= 1)) return "actor.explore.epsilon must be in [0, 1]";
   if (!(c.explore.delta >= 0 && c.explore.delta <= 2)) return "actor.explore.delta must be in [0, 2]";
   if (c.demo_max_back < 1) return "actor.demo_max_back must be >= 1";
+  if (c.greedy_every < 0) return "actor.greedy_every must be >= 0";
   return "";
 }
 
@@ -49,6 +50,7 @@ struct ActorCore::Impl {
   bool in_episode = false;
   EpisodePlan plan;
   bool demo_start = false;
+  bool greedy = false;  // this episode acts without exploration
   double episode_return = 0;
   uint64_t weights_version = 0, curriculum_version = 0;
   int64_t env_steps = 0, episodes = 0, demo_starts = 0;
@@ -68,6 +70,7 @@ struct ActorCore::Impl {
   Policy& policy() { return weights_version > 0 ? static_cast<Policy&>(learned) : random; }
 
   Exploration exploration() const {
+    if (greedy) return {0, 0};
     if (config.curriculum) return {curriculum.epsilon(), curriculum.delta()};
     return config.explore;
   }
@@ -92,6 +95,8 @@ void ActorCore::Impl::begin_episode() {
     }
   }
   if (!demo_start) env.reset(scene);
+  greedy = config.curriculum && config.greedy_every > 0 && !demo_start && weights_version > 0 &&
+           episodes % config.greedy_every == 0;
   recorder.begin(env, {static_cast<uint64_t>(episodes), static_cast<int>(config.id), demo_start});
   policy().begin_episode(env, derive_seed(seed + 1, static_cast<uint64_t>(episodes)));
   episode_return = 0;
@@ -113,6 +118,7 @@ void ActorCore::Impl::finish_episode() {
   r.weights_version = weights_version;
   r.curriculum_version = curriculum_version;
   r.episode_return = episode_return;
+  r.greedy = greedy;
   results.push_back(std::move(r));
   ++episodes;
   in_episode = false;

@@ -23,6 +23,7 @@ actor:
   targets: 3                     # count, targets per scene when algorithm1 is off
   explore: {epsilon: 0.1, delta: 0.1}  # when algorithm1 is off: random-object probability, noise std
   demo_max_back: 3               # actions, demo-state starts at most this far before the end
+  greedy_every: 4                # every k-th episode without exploration (measures zeta); 0 = none
 
 replay:
   pending_limit: 4096            # transitions queued for the rate limiter before actors pause
@@ -37,6 +38,7 @@ learner:
   checkpoint_every_updates: 5000 # count, checkpoint (and replay snapshot) period; 0 = on stop only
   max_updates: 0                 # count, stop after this many (0 = until stopped)
   broadcast_every_episodes: 10   # count, curriculum state published at least this often
+  zeta_from_greedy: true         # bool, only the actors' greedy episodes measure zeta
   log_every_updates: 200         # count, "update" lines in metrics.jsonl
 
 evaluator:

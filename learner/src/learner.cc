@@ -98,7 +98,8 @@ void LearnerCore::on_episode(const protocol::EpisodeResult& r) {
     if (q.size() > kRecent) q.pop_front();
   }
   const int mu_before = s.curriculum ? s.curriculum->mu() : 0;
-  if (s.curriculum && !r.from_demo_state) s.curriculum->report(r.objects, r.success);
+  const bool measures = !r.from_demo_state && (r.greedy || !s.config.zeta_from_greedy);
+  if (s.curriculum && measures) s.curriculum->report(r.objects, r.success);
   ++s.episodes_since_broadcast;
   if (s.curriculum && s.curriculum->mu() != mu_before) s.mu_changed = true;
   s.metrics.episode(s.counters, r, curriculum_mu());

@@ -95,6 +95,50 @@ TEST(ActorCoreTest, TheCurriculumBroadcastDecidesObjectCounts) {
   EXPECT_FALSE(actor.set_curriculum(b, &error));
 }
 
+TEST(ActorCoreTest, EveryKthEpisodeIsGreedyOnceWeightsArrived) {
+  ActorConfig c = fixed_actor(0);
+  c.curriculum = true;
+  c.demo_starts = false;
+  c.greedy_every = 2;
+  ActorCore actor(world(), c, small_actor_model(), 1);
+  LearnerCore learner(world(), {}, small_learner_model(), fresh_dir("flatslide_greedy"));
+  protocol::EpisodeResult r;
+  std::vector<bool> greedy;
+  while (greedy.size() < 2) {  // random policy: never greedy
+    actor.step();
+    while (actor.take_episode(r)) greedy.push_back(r.greedy);
+  }
+  EXPECT_EQ(greedy, (std::vector<bool>{false, false}));
+  std::string error;
+  ASSERT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;
+  greedy.clear();
+  while (greedy.size() < 4) {
+    actor.step();
+    while (actor.take_episode(r)) greedy.push_back(r.greedy);
+  }
+  // The episode under way when the weights came is not greedy; then every 2nd.
+  int count = 0;
+  for (bool g : greedy) count += g ? 1 : 0;
+  EXPECT_GE(count, 1);
+  EXPECT_LE(count, 2);
+}
+
+TEST(LearnerCoreTest, OnlyGreedyEpisodesMeasureZeta) {
+  LearnerModel m = small_learner_model();
+  m.curriculum.window = 4;
+  LearnerCore learner(world(), {}, m, fresh_dir("flatslide_learner_greedy"));
+  protocol::EpisodeResult r;
+  r.objects = 2;
+  r.targets = 1;
+  r.success = true;
+  r.end = "success";
+  for (int i = 0; i < 8; ++i) learner.on_episode(r);  // exploring: not counted
+  EXPECT_EQ(learner.curriculum_mu(), 2);
+  r.greedy = true;
+  for (int i = 0; i < 4; ++i) learner.on_episode(r);
+  EXPECT_EQ(learner.curriculum_mu(), 3);
+}
+
 TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
   LearnerConfig c;
   c.publish_every_updates = 3;
@@ -131,6 +175,7 @@ TEST(LearnerCoreTest, DemoStartEpisodesDoNotMoveTheCurriculum) {
   r.success = true;
   r.end = "success";
   r.from_demo_state = true;
+  r.greedy = true;
   for (int i = 0; i < 8; ++i) learner.on_episode(r);
   EXPECT_EQ(learner.curriculum_mu(), 2);
   r.from_demo_state = false;
@@ -151,6 +196,7 @@ TEST(LearnerCoreTest, ACheckpointRestoresWeightsCountersAndCurriculum) {
   r.success = true;
   r.end = "success";
   r.actions = 3;
+  r.greedy = true;
   for (int i = 0; i < 2; ++i) a.on_episode(r);
   a.save(dir / "checkpoint");
   LearnerCore b(world(), {}, m, dir / "b");

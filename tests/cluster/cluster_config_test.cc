@@ -50,6 +50,8 @@ TEST(ClusterConfigTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(range.find("replay.samples_per_insert"), std::string::npos) << range;
   const std::string targets = error_of("actor: {objects: 3, targets: 5}\n");
   EXPECT_NE(targets.find("targets"), std::string::npos) << targets;
+  const std::string greedy = error_of("actor: {greedy_every: 0}\n");
+  EXPECT_NE(greedy.find("greedy_every"), std::string::npos) << greedy;
   const std::string discovery = error_of("transport: {discovery: broadcast}\n");
   EXPECT_NE(discovery.find("transport.discovery"), std::string::npos) << discovery;
 }

@@ -32,7 +32,8 @@ TEST_F(RoundTrip, TransitionBatch) {
 }
 
 TEST_F(RoundTrip, EpisodeResult) {
-  protocol::EpisodeResult m{4, rng_(), 9, 6, 2, true, 5, false, true, "success", 12, 3, -4.0 / 3};
+  protocol::EpisodeResult m{4, rng_(), 9, 6, 2, true, 5, false, true, "success", 12, 3, -4.0 / 3,
+                            /*greedy=*/true};
   expect_round_trip(a_.episodes_writer(), b_.episodes_reader(), m);
 }
 

@@ -88,9 +88,11 @@ bool same(const protocol::TransitionBatch& a, const protocol::TransitionBatch& b
 
 bool same(const protocol::EpisodeResult& a, const protocol::EpisodeResult& b) {
   return std::tie(a.actor_id, a.incarnation, a.episode_id, a.objects, a.targets, a.success, a.actions, a.fell,
-                  a.from_demo_state, a.end, a.weights_version, a.curriculum_version, a.episode_return) ==
+                  a.from_demo_state, a.end, a.weights_version, a.curriculum_version, a.episode_return,
+                  a.greedy) ==
          std::tie(b.actor_id, b.incarnation, b.episode_id, b.objects, b.targets, b.success, b.actions, b.fell,
-                  b.from_demo_state, b.end, b.weights_version, b.curriculum_version, b.episode_return);
+                  b.from_demo_state, b.end, b.weights_version, b.curriculum_version, b.episode_return,
+                  b.greedy);
 }
 
 bool same(const protocol::WeightsPacket& a, const protocol::WeightsPacket& b) {

@@ -8,6 +8,12 @@
 // exploration (epsilon, delta) come from the learner's latest curriculum
 // broadcast; this actor draws n_i itself from the broadcast mu with its own
 // generator (seed + id). Without it, ActorConfig's objects/targets/explore.
+// Zeta, the success rate that moves mu, is measured on greedy episodes:
+// with the exploration of Algorithm 1 (epsilon 0.3, delta 0.2 action units,
+// i.e. 36 degrees of noise on theta) training episodes stayed below
+// beta_high at 2 objects for the first hour of the full run while greedy
+// evaluation on r3 reached 85%, and exploration only decays once mu = n:
+// measured on noisy episodes, mu would never rise.
 // Until the first weights arrive the actor acts with the uniform random
 // policy (the warm-up of the in-process trainer); afterwards with the
 // latest weights, also when the learner goes silent (it says so in
@@ -36,6 +42,10 @@ struct ActorConfig {
   Exploration explore{0.1, 0.1};       //   and exploration (epsilon, delta action units)
   bool demo_starts = true;             // honour the curriculum's demo-state starts
   int demo_max_back = 3;               // actions: demo starts at most this far before the end
+  // With the curriculum: every greedy_every-th episode (once weights
+  // arrived, not a demo start) acts without exploration noise and is
+  // flagged greedy; the learner measures zeta on those (0: none).
+  int greedy_every = 4;
 };
 
 // Empty when valid, else a sentence naming the bad field.

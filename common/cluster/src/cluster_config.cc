@@ -20,6 +20,7 @@ void read_actor(const YamlNode& node, ActorConfig& c) {
     x.finish();
   }
   r.read("demo_max_back", c.demo_max_back, 1, 100);
+  r.read("greedy_every", c.greedy_every, 0, 1000);
   r.finish();
   if (c.targets > c.objects) r.fail("targets", "must not exceed objects");
 }
@@ -49,6 +50,7 @@ void read_learner(const YamlNode& node, LearnerConfig& c) {
   r.read("max_updates", max, 0, 2000000000);
   c.max_updates = max;
   r.read("broadcast_every_episodes", c.broadcast_every_episodes, 1, 1000000);
+  r.read("zeta_from_greedy", c.zeta_from_greedy);
   int log = static_cast<int>(c.log_every_updates);
   r.read("log_every_updates", log, 1, 1000000);
   c.log_every_updates = log;
@@ -86,6 +88,10 @@ ClusterConfig read_cluster(const YamlNode& root) {
   c.actor.demo_starts = c.algorithm1;
   c.learner.curriculum = c.algorithm1;
   if (!c.algorithm1) c.replay.demo_episodes = 0;
+  if (c.algorithm1 && c.learner.zeta_from_greedy && c.actor.greedy_every == 0) {
+    r.fail("actor", "greedy_every must be >= 1 while learner.zeta_from_greedy is true (zeta is "
+                    "measured on greedy episodes)");
+  }
   return c;
 }
 

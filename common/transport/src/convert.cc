@@ -78,6 +78,7 @@ void to_idl(const protocol::EpisodeResult& in, msg::EpisodeResult& out) {
   out.weights_version(in.weights_version);
   out.curriculum_version(in.curriculum_version);
   out.episode_return(in.episode_return);
+  out.greedy(in.greedy);
 }
 
 std::string from_idl(const msg::EpisodeResult& in, protocol::EpisodeResult& out) {
@@ -94,6 +95,7 @@ std::string from_idl(const msg::EpisodeResult& in, protocol::EpisodeResult& out)
   out.weights_version = in.weights_version();
   out.curriculum_version = in.curriculum_version();
   out.episode_return = in.episode_return();
+  out.greedy = in.greedy();
   return {};
 }
 

@@ -6,7 +6,9 @@
 //
 // Curriculum. Episodes that started from a demonstration state are not
 // reported to the controller: zeta measures the task from random starts
-// (a demo start is the easier sub-task near the end). The controller's
+// (a demo start is the easier sub-task near the end). With
+// zeta_from_greedy only the actors' greedy episodes are reported (see
+// actor.h: exploration noise would keep zeta below beta_high). The controller's
 // state is broadcast whenever mu changes, and every broadcast_every_episodes
 // episodes (epsilon and delta decay per episode once mu reaches n).
 //
@@ -37,6 +39,7 @@ struct LearnerConfig {
   int64_t checkpoint_every_updates = 5000;  // 0: only on stop
   int64_t max_updates = 0;               // 0: until stopped
   bool curriculum = true;                // Algorithm 1 on (the ablation switch)
+  bool zeta_from_greedy = true;          // only greedy episodes measure zeta
   int broadcast_every_episodes = 10;     // curriculum broadcasts at least this often
   int64_t log_every_updates = 200;       // "update" metric lines
 };

@@ -64,6 +64,7 @@ struct EpisodeResult {
   uint64_t weights_version = 0;  // the weights the actor acted with (0: none yet, random)
   uint64_t curriculum_version = 0;
   double episode_return = 0;     // sum of rewards, undiscounted
+  bool greedy = false;           // acted without exploration: measures the curriculum's zeta
 };
 
 // The policy and Q weights the actors need (weights_codec.h packs them).
