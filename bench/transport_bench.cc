@@ -82,11 +82,12 @@
 #include "flatslide/replay_service.h"
 #include "flatslide/transport.h"
 #include "flatslide/weights_codec.h"
+#include "transport_bench_proc.h"
 
 namespace flatslide::transport {
 namespace {
 
-using Clock = std::chrono::steady_clock;  // CLOCK_MONOTONIC: one clock for every process
+using namespace flatslide::bench;  // Clock, Proc, spawn, pipes (transport_bench_proc.h)
 
 struct Options {
   int batches = 400;        // raw transitions phase: batches published
@@ -117,130 +118,6 @@ void usage() {
 
 int64_t now_ns() { return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count(); }
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// ---- pipes between the driver and its forked processes ---------------------
-
-void write_all(int fd, const void* data, size_t n) {
-  const char* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t w = ::write(fd, p, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) throw std::runtime_error("bench: pipe write failed (peer died?)");
-    p += w;
-    n -= static_cast<size_t>(w);
-  }
-}
-void read_all(int fd, void* data, size_t n, int timeout_s) {
-  char* p = static_cast<char*>(data);
-  while (n > 0) {
-    pollfd pf{fd, POLLIN, 0};
-    const int r = ::poll(&pf, 1, timeout_s * 1000);
-    if (r < 0 && errno == EINTR) continue;
-    if (r == 0) throw std::runtime_error("bench: no message from the peer within " + std::to_string(timeout_s) + " s");
-    const ssize_t got = ::read(fd, p, n);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) throw std::runtime_error("bench: pipe read failed (peer died?)");
-    p += got;
-    n -= static_cast<size_t>(got);
-  }
-}
-void send_i64(int fd, int64_t v) { write_all(fd, &v, sizeof v); }
-int64_t recv_i64(int fd, int timeout_s = 300) {
-  int64_t v = 0;
-  read_all(fd, &v, sizeof v, timeout_s);
-  return v;
-}
-void send_doubles(int fd, const std::vector<double>& v) {
-  send_i64(fd, static_cast<int64_t>(v.size()));
-  if (!v.empty()) write_all(fd, v.data(), v.size() * sizeof(double));
-}
-std::vector<double> recv_doubles(int fd, int timeout_s = 300) {
-  const int64_t n = recv_i64(fd, timeout_s);
-  if (n < 0 || n > (1 << 24)) throw std::runtime_error("bench: bad message length");
-  std::vector<double> v(static_cast<size_t>(n));
-  if (n > 0) read_all(fd, v.data(), v.size() * sizeof(double), timeout_s);
-  return v;
-}
-bool pipe_ready(int fd) {
-  pollfd p{fd, POLLIN, 0};
-  return ::poll(&p, 1, 0) > 0;
-}
-
-// A forked process: `to` writes to it, `from` reads from it.
-struct Proc {
-  pid_t pid = -1;
-  int to = -1, from = -1;
-};
-
-std::vector<int> g_driver_fds;  // the driver's ends of every pipe, closed in each new child
-std::vector<pid_t> g_children;  // alive, for cleanup after an error
-
-// Forks a process that runs body(from_driver, to_driver) and exits with its
-// status (1 on an exception, printed on stderr). Call before any DDS entity
-// exists in this process.
-Proc spawn(const std::string& name, const std::function<int(int, int)>& body) {
-  int down[2], up[2];
-  if (pipe(down) != 0 || pipe(up) != 0) throw std::runtime_error("bench: pipe failed");
-  std::fflush(stdout);
-  std::fflush(stderr);
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("bench: fork failed");
-  if (pid == 0) {
-    for (int fd : g_driver_fds) ::close(fd);
-    ::close(down[1]);
-    ::close(up[0]);
-    int rc = 1;
-    try {
-      rc = body(down[0], up[1]);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "bench %s: %s\n", name.c_str(), e.what());
-    }
-    std::fflush(stdout);
-    std::fflush(stderr);
-    _exit(rc);
-  }
-  ::close(down[0]);
-  ::close(up[1]);
-  g_driver_fds.push_back(down[1]);
-  g_driver_fds.push_back(up[0]);
-  g_children.push_back(pid);
-  return {pid, down[1], up[0]};
-}
-
-// Waits for `p` to exit; returns its exit status (1 when killed).
-int reap(Proc& p) {
-  int status = 0;
-  waitpid(p.pid, &status, 0);
-  g_children.erase(std::remove(g_children.begin(), g_children.end(), p.pid), g_children.end());
-  for (int fd : {p.to, p.from}) {
-    ::close(fd);
-    g_driver_fds.erase(std::remove(g_driver_fds.begin(), g_driver_fds.end(), fd), g_driver_fds.end());
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
-}
-
-void kill_children() {
-  for (pid_t pid : g_children) {
-    ::kill(pid, SIGKILL);
-    waitpid(pid, nullptr, 0);
-  }
-  g_children.clear();
-}
-
-template <class F>
-void wait_until(F ready, const char* what) {
-  const auto end = Clock::now() + std::chrono::seconds(30);
-  while (!ready()) {
-    if (Clock::now() > end) throw std::runtime_error(std::string("bench: timed out waiting for ") + what);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
-}
 
 TransportConfig phase_config(const TransportConfig& base, const std::string& phase) {
   TransportConfig c = base;
@@ -647,7 +524,8 @@ WeightsResult weights_phase(const TransportConfig& base, const Options& o) {
     std::vector<double> l = recv_doubles(s.from, 60);
     rejected += int64_t(l.back());
     l.pop_back();
-    per_sub += (per_sub.empty() ? "" : " ") + std::to_string(l.size() / 2);
+    if (!per_sub.empty()) per_sub += ' ';
+    per_sub += std::to_string(l.size() / 2);
     for (size_t k = 0; k + 1 < l.size(); k += 2) {
       all.push_back(l[k + 1]);
       if (l[k] != 1) later.push_back(l[k + 1]);
