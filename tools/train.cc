@@ -22,7 +22,7 @@ void print_help() {
       "(--algo ours|pdqn|mpdqn|qtd3|arbitrary_td3; agent.algorithm) in one process.\n"
       "--config: the world (default deploy/config/default.yaml); --train-config: the\n"
       "learner (default deploy/config/train.yaml). Flags override the file:\n"
-      "  --steps N --objects N --targets T --out DIR --batch B --updates-per-step U\n"
+      "  --steps N --minutes M --objects N --targets T --out DIR --batch B --updates-per-step U\n"
       "  --warmup N --eval-every N --eval-episodes N --demos N --eval-suite FILE\n"
       "  --checkpoint-every N --n-step N --gamma G --actor-lr LR --critic-lr LR\n"
       "  --layer-norm 0|1 --seed S --algo NAME --max-objects N --no-progress\n"
@@ -66,6 +66,7 @@ Algorithm algorithm_or_throw(const std::string& name) {
 bool apply(const std::string& k, const std::string& v, AppConfig& app, TrainSettings& s) {
   TrainerConfig& t = s.trainer;
   if (k == "--steps") t.env_steps = std::stoll(v);
+  else if (k == "--minutes") t.wall_minutes = std::stod(v);
   else if (k == "--objects") t.objects = std::stoi(v);
   else if (k == "--targets") t.targets = std::stoi(v);
   else if (k == "--out") t.out_dir = v;

@@ -3,24 +3,26 @@
 # key keeps the value shown here. Reference: docs/learning.md.
 
 trainer:                         # the in-process trainer (tools/train)
-  env_steps: 20000               # count, environment steps; the last episode is finished
+  env_steps: 200000              # count, environment steps; the last episode is finished
+  wall_minutes: 55               # min, wall-clock budget of training (then final checkpoint and evaluations); 0 = none
   objects: 3                     # count, objects per training scene
   targets: 1                     # count, of which targets
   warmup_steps: 500              # count, random actions before learning starts
   batch_size: 128                # transitions per update
-  updates_per_step: 0.5          # learner updates per environment step
+  updates_per_step: 1.0          # learner updates per environment step
   explore_start: {epsilon: 0.3, delta: 0.2}  # random-object probability; action noise std (action units)
   explore_end: {epsilon: 0.05, delta: 0.1}   # reached after explore_decay_steps
   explore_decay_steps: 10000     # count, environment steps of the linear decay
-  eval_every_steps: 2000         # count, greedy evaluation period (0 = none)
-  eval_episodes: 20              # count, fixed seeded scenes per evaluation
+  eval_every_steps: 5000         # count, greedy evaluation period (0 = none)
+  eval_episodes: 50              # count, fixed seeded scenes per evaluation
   log_every_updates: 200         # count, "update" metric lines period
   out_dir: "runs/latest"         # path, metrics.jsonl, config files, checkpoint/
   progress: true                 # bool, progress line on stderr
-  demo_episodes: 0               # count, scripted-expert episodes in the demo buffer
-  eval_suite: ""                 # path, suite file for a final evaluation ("" = none)
+  demo_episodes: 300             # count, scripted-expert episodes in the demo buffer
+  eval_suite: "deploy/suites/r3.yaml"  # path, suite file for a final evaluation ("" = none)
   checkpoint_every_steps: 5000   # count, checkpoint period in environment steps (0 = end only)
   curriculum: false              # bool, Algorithm 1's curriculum decides objects, targets, exploration
+  demo_starts: true              # bool, without the curriculum: demo-state starts with p_d (curriculum.demo_*), objects fixed
 
 curriculum:                      # Algorithm 1 (common/curriculum/include/flatslide/curriculum.h)
   min_objects: 2                 # count, mu starts here (1 target, 1 obstacle)

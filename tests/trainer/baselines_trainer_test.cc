@@ -15,6 +15,9 @@ namespace {
 
 TrainerConfig short_run(const std::string& dir, int64_t steps) {
   TrainerConfig t;
+  t.wall_minutes = 0;
+  t.demo_episodes = 0;
+  t.eval_suite = "";
   t.env_steps = steps;
   t.objects = 2;
   t.targets = 1;

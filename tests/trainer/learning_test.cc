@@ -19,6 +19,9 @@ TEST(LearningTest, OursLearnsTheOneObjectTaskWithDemonstrations) {
   t.batch_size = 128;
   t.updates_per_step = 1;
   t.demo_episodes = 200;
+  t.demo_starts = false;
+  t.wall_minutes = 0;
+  t.eval_suite = "";  // the figure below was measured without them
   t.eval_every_steps = 0;
   t.eval_episodes = 50;
   t.checkpoint_every_steps = 0;

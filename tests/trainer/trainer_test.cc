@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "flatslide/trainer.h"
 
@@ -12,6 +14,9 @@ namespace {
 
 TrainerConfig short_run(const std::string& dir) {
   TrainerConfig t;
+  t.wall_minutes = 0;
+  t.demo_episodes = 0;
+  t.eval_suite = "";
   t.env_steps = 200;
   t.objects = 2;
   t.targets = 1;
@@ -131,6 +136,44 @@ TEST(InProcessTrainerTest, CurriculumDecidesTheObjectCounts) {
     EXPECT_EQ(line.find("\"objects\":7"), std::string::npos) << line;
   }
   EXPECT_GT(episodes, 0);
+}
+
+// Episode lines of a run's metrics: (objects, demo_start) each.
+std::vector<std::pair<int, bool>> episode_starts(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::pair<int, bool>> out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("\"type\":\"episode\"") == std::string::npos) continue;
+    const size_t at = line.find("\"objects\":");
+    out.emplace_back(std::stoi(line.substr(at + 10)),
+                     line.find("\"demo_start\":true") != std::string::npos);
+  }
+  return out;
+}
+
+TEST(InProcessTrainerTest, DemoStartsWithoutCurriculumKeepTheObjectCount) {
+  for (const bool on : {true, false}) {
+    TrainerConfig t = short_run(::testing::TempDir() + "/flatslide_trainer_demo_starts");
+    std::filesystem::remove_all(t.out_dir);
+    t.objects = 3;
+    t.demo_starts = on;
+    InProcessTrainer trainer(AppConfig{}, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+    trainer.run();
+    int demo = 0;
+    const auto episodes = episode_starts(t.out_dir + "/metrics.jsonl");
+    for (const auto& [objects, demo_start] : episodes) {
+      EXPECT_EQ(objects, 3);
+      demo += demo_start ? 1 : 0;
+    }
+    // p_d is eps_2 = 0.5 until a window of random starts has succeeded.
+    ASSERT_GE(episodes.size(), 10u);
+    if (on) {
+      EXPECT_GT(demo, 0);
+      EXPECT_LT(demo, int(episodes.size()));
+    } else {
+      EXPECT_EQ(demo, 0);
+    }
+  }
 }
 
 TEST(InProcessTrainerTest, ResumingWithoutACheckpointSaysSo) {

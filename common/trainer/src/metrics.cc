@@ -17,13 +17,13 @@ MetricsWriter::~MetricsWriter() {
 }
 
 void MetricsWriter::episode(int64_t env_steps, int64_t episode, int objects, int targets,
-                            int actions, const std::string& end, int mu) {
+                            int actions, const std::string& end, int mu, bool demo_start) {
   std::fprintf(file_,
                "{\"type\":\"episode\",\"env_steps\":%lld,\"episode\":%lld,\"objects\":%d,"
                "\"targets\":%d,\"actions\":%d,\"end\":\"%s\",\"success\":%s,"
-               "\"curriculum/mu\":%d}\n",
+               "\"curriculum/mu\":%d,\"demo_start\":%s}\n",
                (long long)env_steps, (long long)episode, objects, targets, actions, end.c_str(),
-               end == "success" ? "true" : "false", mu);
+               end == "success" ? "true" : "false", mu, demo_start ? "true" : "false");
   std::fflush(file_);
 }
 

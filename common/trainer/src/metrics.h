@@ -18,9 +18,10 @@ class MetricsWriter {
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;
 
-  // `mu`: the curriculum's mean object count, 0 without a curriculum.
+  // `mu`: the curriculum's mean object count, 0 without a curriculum;
+  // `demo_start`: the episode began on a demonstration state.
   void episode(int64_t env_steps, int64_t episode, int objects, int targets, int actions,
-               const std::string& end, int mu);
+               const std::string& end, int mu, bool demo_start);
   void update(int64_t env_steps, int64_t updates, const UpdateStats& s, double updates_per_s,
               size_t buffer_size);
   void eval(int64_t env_steps, int64_t updates, int objects, int targets, int episodes,

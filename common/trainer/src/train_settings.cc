@@ -37,6 +37,7 @@ void read_widths(MapReader& r, std::string_view key, std::vector<int>& widths) {
 void read_trainer(const YamlNode& node, TrainerConfig& t) {
   MapReader r(node);
   read_int64(r, "env_steps", t.env_steps, 1, int64_t{1} << 40);
+  r.read("wall_minutes", t.wall_minutes, closed(0, 1e6));
   r.read("objects", t.objects, 1, 32);
   r.read("targets", t.targets, 1, 32);
   read_int64(r, "warmup_steps", t.warmup_steps, 1, int64_t{1} << 40);
@@ -54,6 +55,7 @@ void read_trainer(const YamlNode& node, TrainerConfig& t) {
   r.read("eval_suite", t.eval_suite);
   read_int64(r, "checkpoint_every_steps", t.checkpoint_every_steps, 0, int64_t{1} << 40);
   r.read("curriculum", t.curriculum);
+  r.read("demo_starts", t.demo_starts);
   r.finish();
   if (t.targets > t.objects) {
     YamlNode at = find_path(node, "targets");
@@ -187,7 +189,8 @@ std::string dump_train_settings(const TrainSettings& s) {
   const OursConfig& a = s.agent;
   const ReplayConfig& r = s.replay;
   const auto d = [](double v) { return format_double(v); };
-  o << "trainer:\n  env_steps: " << t.env_steps << "\n  objects: " << t.objects
+  o << "trainer:\n  env_steps: " << t.env_steps << "\n  wall_minutes: " << d(t.wall_minutes)
+    << "\n  objects: " << t.objects
     << "\n  targets: " << t.targets << "\n  warmup_steps: " << t.warmup_steps
     << "\n  batch_size: " << t.batch_size << "\n  updates_per_step: " << d(t.updates_per_step)
     << "\n  explore_start: {epsilon: " << d(t.explore_start.epsilon)
@@ -199,7 +202,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\"\n  progress: " << (t.progress ? "true" : "false")
     << "\n  demo_episodes: " << t.demo_episodes << "\n  eval_suite: \"" << t.eval_suite
     << "\"\n  checkpoint_every_steps: " << t.checkpoint_every_steps
-    << "\n  curriculum: " << (t.curriculum ? "true" : "false") << "\n";
+    << "\n  curriculum: " << (t.curriculum ? "true" : "false")
+    << "\n  demo_starts: " << (t.demo_starts ? "true" : "false") << "\n";
   const CurriculumConfig& c = t.curriculum_config;
   o << "curriculum:\n  min_objects: " << c.min_objects << "\n  max_objects: " << c.max_objects
     << "\n  sigma_alpha: " << d(c.sigma_alpha) << "\n  window: " << c.window

@@ -25,6 +25,14 @@ namespace flatslide {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+// Demo-state starts without the curriculum: the controller held at the run's
+// object count (mu never moves), consulted only for p_d, whose zeta is then
+// the success rate of the latest window of random-start episodes.
+CurriculumConfig fixed_count_controller(CurriculumConfig c, int objects) {
+  c.min_objects = c.max_objects = std::max(2, objects);
+  return c;
+}
 constexpr uint64_t kEvalSeedSalt = 0xE7A1'5EED'0000'0001ull;
 
 ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
@@ -98,7 +106,11 @@ struct InProcessTrainer::Impl {
         random_policy(a.seed), update_rng(a.seed + 7),
         metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume) {
     check_slots(ac, t);
-    if (t.curriculum) curriculum.emplace(t.curriculum_config, a.seed + 11);
+    if (t.curriculum) {
+      curriculum.emplace(t.curriculum_config, a.seed + 11);
+    } else if (t.demo_starts) {
+      curriculum.emplace(fixed_count_controller(t.curriculum_config, t.objects), a.seed + 11);
+    }
   }
 
   std::optional<CurriculumController> curriculum;
@@ -124,16 +136,21 @@ struct InProcessTrainer::Impl {
 
   Scene training_scene(uint64_t episode) {
     plan = curriculum ? curriculum->plan_episode() : EpisodePlan{tc.objects, tc.targets, false};
+    if (!tc.curriculum) plan.objects = tc.objects, plan.targets = tc.targets;
     return random_scene(app.table, app.sim.workspace, app.scenes, plan.objects, plan.targets,
                         derive_seed(app.seed, episode));
   }
   Exploration exploration() const {
-    if (curriculum) return {curriculum->epsilon(), curriculum->delta()};
+    if (tc.curriculum) return {curriculum->epsilon(), curriculum->delta()};
     const double f = double(env_steps - tc.warmup_steps) /
                      double(std::max<int64_t>(1, tc.explore_decay_steps));
     return lerp(tc.explore_start, tc.explore_end, f);
   }
   void record_demonstrations();
+  bool out_of_time() const {
+    return tc.wall_minutes > 0 &&
+           Clock::now() - start >= std::chrono::duration<double, std::ratio<60>>(tc.wall_minutes);
+  }
   EvalResult greedy_episodes(const std::vector<Scene>& scenes, uint64_t seed);
   void save(const std::filesystem::path& dir);
   void load(const std::filesystem::path& dir);
@@ -167,7 +184,7 @@ void InProcessTrainer::Impl::record_demonstrations() {
   int successes = 0;
   for (int i = 0; i < tc.demo_episodes; ++i) {
     int objects = tc.objects, targets = tc.targets;
-    if (curriculum) {  // spread over the curriculum's object counts
+    if (tc.curriculum) {  // spread over the curriculum's object counts
       const CurriculumConfig& cc = tc.curriculum_config;
       objects = cc.min_objects + i % (cc.max_objects - cc.min_objects + 1);
       targets = curriculum->targets_for(objects);
@@ -224,9 +241,11 @@ void InProcessTrainer::Impl::log_episode() {
   recent.push_back(success);
   if (recent.size() > 100) recent.pop_front();
   metrics.episode(env_steps, episodes, plan.objects, plan.targets, env.steps(),
-                  std::string(episode_end_name(env.end())), curriculum ? curriculum->mu() : 0);
+                  std::string(episode_end_name(env.end())), tc.curriculum ? curriculum->mu() : 0, demo_start);
   // Demo-state starts measure the easier sub-task: zeta counts random starts only.
-  if (curriculum && !demo_start) curriculum->report(plan.objects, success);
+  if (curriculum && !demo_start) {
+    curriculum->report(tc.curriculum ? plan.objects : curriculum->mu(), success);
+  }
 }
 
 void InProcessTrainer::Impl::progress(bool final) {
@@ -243,7 +262,7 @@ void InProcessTrainer::Impl::progress(bool final) {
                recent.empty() ? 0.0 : 100.0 * wins / recent.size(), (long long)updates,
                updates / std::max(secs, 1e-9), buffer.size(), last.critic_loss, last.q_mean,
                100 * last_eval.success_rate,
-               curriculum ? ("  mu " + std::to_string(curriculum->mu())).c_str() : "",
+               tc.curriculum ? ("  mu " + std::to_string(curriculum->mu())).c_str() : "",
                final ? "\n" : "");
 }
 
@@ -273,6 +292,8 @@ Agent& InProcessTrainer::learner() { return *impl_->agent; }
 
 EvalResult InProcessTrainer::run() {
   Impl& s = *impl_;
+  // A missing or bad suite file fails now, not after the training budget.
+  if (!s.tc.eval_suite.empty()) load_suite_file(s.tc.eval_suite);
   if (s.tc.resume) {
     s.load(checkpoint_path(s.tc.out_dir));
   } else {
@@ -281,7 +302,7 @@ EvalResult InProcessTrainer::run() {
   int64_t next_eval = (s.env_steps / std::max<int64_t>(1, s.tc.eval_every_steps) + 1) *
                       s.tc.eval_every_steps;
   int64_t next_checkpoint = s.env_steps + s.tc.checkpoint_every_steps;
-  while (s.env_steps < s.tc.env_steps) {
+  while (s.env_steps < s.tc.env_steps && !s.out_of_time()) {
     s.begin_training_episode();
     s.recorder.begin(s.env, {static_cast<uint64_t>(s.episodes), 0, s.demo_start});
     s.episode_rng.seed(derive_seed(s.app.seed + 1, s.episodes));

@@ -28,25 +28,29 @@
 namespace flatslide {
 
 struct TrainerConfig {
-  int64_t env_steps = 20000;         // environment steps (actions); the last episode is finished
+  int64_t env_steps = 200000;        // environment steps (actions); the last episode is finished
+  // Wall-clock budget of this process, minutes: training stops at the first
+  // episode end past it (then the final checkpoint and evaluations, which
+  // are not counted). 0: no limit, env_steps alone ends the run.
+  double wall_minutes = 55;
   int objects = 3;                   // objects per training scene
   int targets = 1;                   // of which targets
   int64_t warmup_steps = 500;        // random actions before learning starts
   int batch_size = 128;              // transitions per update
-  double updates_per_step = 0.5;     // learner updates per env step
+  double updates_per_step = 1.0;     // learner updates per env step
   Exploration explore_start{0.3, 0.2};
   Exploration explore_end{0.05, 0.1};
   int64_t explore_decay_steps = 10000;
-  int64_t eval_every_steps = 2000;   // 0: no periodic evaluation
-  int eval_episodes = 20;            // scenes per evaluation (fixed seeds)
+  int64_t eval_every_steps = 5000;   // 0: no periodic evaluation
+  int eval_episodes = 50;            // scenes per evaluation (fixed seeds)
   int64_t log_every_updates = 200;
   // Scripted-expert episodes recorded into the demo buffer B_d before
   // training (Algorithm 1 line 4); batches then draw ReplayConfig::
   // demo_fraction from it. 0: no demonstrations.
-  int demo_episodes = 0;
+  int demo_episodes = 300;
   // A suite file (deploy/suites/r3.yaml, ...) the final evaluation also runs
   // on, every scene of it; "" for none.
-  std::string eval_suite;
+  std::string eval_suite = "deploy/suites/r3.yaml";
   // Checkpoint into <out_dir>/checkpoint every this many env steps (at the
   // next episode end) and at the end; 0: only at the end. A checkpoint holds
   // the agent (networks, targets, optimizers), both replay buffers (contents,
@@ -64,6 +68,12 @@ struct TrainerConfig {
   // such episodes are not reported to the controller. With demo_episodes,
   // the demonstrations are spread over min_objects ... max_objects.
   bool curriculum = false;
+  // Without the curriculum: episodes still start from demonstration states
+  // with Algorithm 1's p_d = clip(1 - zeta / demo_alpha, eps_1, eps_2)
+  // (curriculum_config's demo_* keys), zeta over the latest window of
+  // random-start episodes; objects, targets and exploration stay the
+  // trainer's own. The object count never changes.
+  bool demo_starts = true;
   CurriculumConfig curriculum_config;
   std::string out_dir = "runs/latest";
   bool progress = true;              // the stderr progress line
