@@ -28,13 +28,13 @@ include(GoogleTest)
 
 # flatslide_test(NAME SOURCES... LIBS ... [LABELS ...]): one gtest binary.
 function(flatslide_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main flatslide_warnings)
   target_compile_definitions(${name} PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(T_LABELS)
     gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS "${T_LABELS}"
-                         DISCOVERY_TIMEOUT 60)
+                         ${T_PROPERTIES} DISCOVERY_TIMEOUT 60)
   else()
     gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS "unit"
                          DISCOVERY_TIMEOUT 60)

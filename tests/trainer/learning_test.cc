@@ -1,6 +1,6 @@
 // The paper's method learns the one-object, one-target task. Slow (about
-// 7 minutes on a 2-core machine): labelled "long", run with
-//   FLATSLIDE_LONG=1 deploy/test.sh -R learning_test
+// 7 minutes on a 2-core machine): labelled "learning", part of the CI suite;
+// alone: deploy/test.sh -R learning_test
 #include <gtest/gtest.h>
 
 #include <filesystem>
