@@ -7,6 +7,7 @@
 # process's heartbeat across the link). Exit 77 (skipped) without netns.
 #   tests/cluster/multihost_test.sh BUILD_DIR
 set -uo pipefail
+source "$(dirname "$0")/../netns_pair.sh"
 build=${1:?usage: multihost_test.sh BUILD_DIR}
 id=$$
 a=fsmA$id b=fsmB$id
@@ -18,25 +19,15 @@ cleanup() {
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
   sleep 1
   for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
-  ip netns del "$a" 2>/dev/null
-  ip netns del "$b" 2>/dev/null
+  netns_del "$a" "$b"
   rm -rf "$dir"
 }
 trap cleanup EXIT
-if ! ip netns add "$a" 2>/dev/null; then
-  echo "multihost_test: 'ip netns add' failed (needs root and netns support); skipped"
-  exit 77
-fi
-set -e
-ip netns add "$b"
-ip link add "ma$id" type veth peer name "mb$id"
-ip link set "ma$id" netns "$a"
-ip link set "mb$id" netns "$b"
-ip -n "$a" addr add "$net.1/24" dev "ma$id"
-ip -n "$b" addr add "$net.2/24" dev "mb$id"
-for ns in "$a" "$b"; do ip -n "$ns" link set lo up; done
-ip -n "$a" link set "ma$id" up
-ip -n "$b" link set "mb$id" up
+netns_pair "$a" "$b" "$net" "m$id"
+case $? in
+  1) echo "multihost_test: 'ip netns add' failed (needs root and netns support); skipped"; exit 77 ;;
+  2) echo "multihost_test: setting up the namespaces failed"; exit 1 ;;
+esac
 
 # One cluster file per host: the same run, this host's listen address.
 host_config() {  # host_config LISTEN_ADDRESS FILE

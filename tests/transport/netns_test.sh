@@ -5,6 +5,7 @@
 # receives a valid weights sample. Exit 77 (skipped) without root/netns.
 #   tests/transport/netns_test.sh build/tests/transport/transport_probe
 set -uo pipefail
+source "$(dirname "$0")/../netns_pair.sh"
 probe=${1:?usage: netns_test.sh PATH_TO_transport_probe}
 id=$$
 a=fsA$id b=fsB$id
@@ -13,24 +14,14 @@ domain=$((1 + id % 232))
 pub=
 cleanup() {
   [ -n "$pub" ] && kill "$pub" 2>/dev/null && wait "$pub" 2>/dev/null
-  ip netns del "$a" 2>/dev/null
-  ip netns del "$b" 2>/dev/null
+  netns_del "$a" "$b"
 }
 trap cleanup EXIT
-if ! ip netns add "$a" 2>/dev/null; then
-  echo "netns_test: 'ip netns add' failed (needs root and netns support); skipped"
-  exit 77
-fi
-set -e
-ip netns add "$b"
-ip link add "va$id" type veth peer name "vb$id"
-ip link set "va$id" netns "$a"
-ip link set "vb$id" netns "$b"
-ip -n "$a" addr add "$net.1/24" dev "va$id"
-ip -n "$b" addr add "$net.2/24" dev "vb$id"
-for ns in "$a" "$b"; do ip -n "$ns" link set lo up; done
-ip -n "$a" link set "va$id" up
-ip -n "$b" link set "vb$id" up
+netns_pair "$a" "$b" "$net" "v$id"
+case $? in
+  1) echo "netns_test: 'ip netns add' failed (needs root and netns support); skipped"; exit 77 ;;
+  2) echo "netns_test: setting up the namespaces failed"; exit 1 ;;
+esac
 set +e
 common=(--shm 0 --domain "$domain" --prefix "netns$id")
 ip netns exec "$a" "$probe" publish --peers "$net.2" --listen "$net.1" "${common[@]}" --seconds 30 &
