@@ -1,5 +1,6 @@
 #include "learner_metrics.h"
 
+#include <ctime>
 #include <stdexcept>
 
 namespace flatslide {
@@ -31,10 +32,10 @@ void LearnerMetrics::update(const LearnerCounters& c, const UpdateStats& s) {
   std::fprintf(file_,
                "{\"type\":\"update\",\"env_steps\":%lld,\"updates\":%lld,\"losses/critic\":%.6g,"
                "\"losses/actor\":%.6g,\"q/mean\":%.6g,\"q/target_mean\":%.6g,"
-               "\"grad/critic_norm\":%.6g,\"weights_version\":%llu}\n",
+               "\"grad/critic_norm\":%.6g,\"weights_version\":%llu,\"time\":%lld}\n",
                (long long)c.env_steps, (long long)c.updates, s.critic_loss, s.actor_loss,
                s.q_mean, s.target_mean, s.critic_grad_norm,
-               (unsigned long long)c.weights_version);
+               (unsigned long long)c.weights_version, (long long)std::time(nullptr));
   std::fflush(file_);
 }
 
