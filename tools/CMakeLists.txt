@@ -13,10 +13,10 @@ flatslide_help_test(make_suites)
 flatslide_help_test(render_scene)
 
 # run_episode: one episode of a policy, drawn step by step, plus its masks.
-if(TARGET flatslide_expert)
+if(TARGET flatslide_expert AND TARGET flatslide_trainer)
   add_executable(run_episode run_episode.cc)
-  target_link_libraries(run_episode PRIVATE flatslide_expert flatslide_render flatslide_masks
-    flatslide_config opencv_imgcodecs flatslide_warnings)
+  target_link_libraries(run_episode PRIVATE flatslide_trainer flatslide_expert flatslide_render
+    flatslide_masks flatslide_config opencv_imgcodecs flatslide_warnings)
   flatslide_help_test(run_episode)
 endif()
 

@@ -8,9 +8,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <memory>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "flatslide/agent.h"
 #include "flatslide/app_config.h"
 #include "flatslide/expert.h"
 #include "flatslide/masks.h"
@@ -18,6 +21,7 @@
 #include "flatslide/render.h"
 #include "flatslide/rollout.h"
 #include "flatslide/scene_file.h"
+#include "flatslide/train_settings.h"
 
 #include "cli.h"
 
@@ -30,6 +34,8 @@ struct Options {
   std::string suite_path;  // a suite file with
   int index = 0;           // this scene index
   std::string policy = "expert";
+  std::string checkpoint;    // a trainer or learner checkpoint: its agent is the policy
+  std::string train_config;  // the agent's settings ("" = the default agent)
   uint64_t seed = 1;
   std::string out = "out/episode";
 };
@@ -37,7 +43,8 @@ struct Options {
 void print_help() {
   std::puts(
       "usage: run_episode [--config FILE] (--scene FILE | --suite FILE [--index I])\n"
-      "                   [--policy expert|random] [--seed S] [--out DIR] [--help]\n"
+      "                   [--policy expert|random] [--checkpoint RUN/checkpoint\n"
+      "                   [--train-config FILE]] [--seed S] [--out DIR] [--help]\n"
       "\n"
       "Runs one episode and writes to DIR (default out/episode):\n"
       "  step_00.png ...   the scene before the first and after every action, the\n"
@@ -46,8 +53,10 @@ void print_help() {
       "  masks/            global masks I_o, I_t, I_x, I_g and the egocentric masks\n"
       "                    of the first target, at the start\n"
       "  episode.txt       one line per action\n"
-      "Default scene: deploy/suites/c6.yaml, index 0. Default config:\n"
-      "deploy/config/default.yaml.");
+      "--checkpoint: the greedy agent of a checkpoint (RUN/checkpoint/agent, as\n"
+      "evaluate) instead of --policy; --train-config gives its settings when it is\n"
+      "not the default agent. Default scene: deploy/suites/c6.yaml, index 0.\n"
+      "Default config: deploy/config/default.yaml. Exit 0 on success, 3 on failure.");
 }
 
 bool parse(int argc, char** argv, Options& o, bool& help) {
@@ -67,6 +76,8 @@ bool parse(int argc, char** argv, Options& o, bool& help) {
     else if (a == "--suite") o.suite_path = v;
     else if (a == "--index") o.index = std::stoi(v);
     else if (a == "--policy") o.policy = v;
+    else if (a == "--checkpoint") o.checkpoint = v;
+    else if (a == "--train-config") o.train_config = v;
     else if (a == "--seed") o.seed = std::stoull(v);
     else if (a == "--out") o.out = v;
     else {
@@ -113,7 +124,33 @@ void draw(const std::string& file, const Scene& scene, const std::vector<ObjectS
   cv::imwrite(file, render_scene(posed(scene, states), r));
 }
 
-std::unique_ptr<Policy> make_policy(const Options& o) {
+// A learned agent, greedy, behind the Policy interface. Slide agents only:
+// ArbitraryTD3's press-and-drag actions have no object to name.
+class GreedyAgent : public Policy {
+ public:
+  explicit GreedyAgent(std::unique_ptr<Agent> agent) : agent_(std::move(agent)) {}
+  void begin_episode(const SlideEnv&, uint64_t episode_seed) override { rng_.seed(episode_seed); }
+  SlideAction act(const SlideEnv& env) override {
+    const AgentAction a = agent_->act(env, Exploration{}, rng_);
+    if (a.press) throw std::invalid_argument("run_episode: press-and-drag agents are not drawn");
+    return a.slide;
+  }
+  std::string_view name() const override { return algorithm_name(agent_->algorithm()); }
+
+ private:
+  std::unique_ptr<Agent> agent_;
+  std::mt19937_64 rng_;
+};
+
+std::unique_ptr<Policy> make_policy(const Options& o, const AppConfig& app) {
+  if (!o.checkpoint.empty()) {
+    const TrainSettings s = o.train_config.empty() ? TrainSettings{}
+                                                   : load_train_settings(o.train_config);
+    auto agent = make_agent(s.agent_config(), s.observation, app.sim.workspace, app.task,
+                            app.sim.primitive);
+    agent->load(std::filesystem::path(o.checkpoint) / "agent");
+    return std::make_unique<GreedyAgent>(std::move(agent));
+  }
   if (o.policy == "random") return std::make_unique<RandomPolicy>(o.seed);
   return std::make_unique<ScriptedExpert>();
 }
@@ -123,6 +160,8 @@ int run(const Options& o) {
   const Scene scene = load_scene(o);
   std::filesystem::create_directories(o.out + "/masks");
   const WorkspaceConfig& ws = app.sim.workspace;
+  std::unique_ptr<Policy> policy = make_policy(o, app);
+  const std::string who(policy->name());
   SlideEnv env({app.sim, app.task, app.reward});
   env.reset(scene);
   int first_target = 0;
@@ -136,7 +175,7 @@ int run(const Options& o) {
   char name[64];
   std::vector<PusherPath> paths;
   std::vector<ObjectState> last = env.states();
-  draw(o.out + "/step_00.png", scene, last, ws, {}, "start: " + std::string(o.policy));
+  draw(o.out + "/step_00.png", scene, last, ws, {}, "start: " + who);
   auto observer = [&](const SlideAction& a, const StepResult& r) {
     paths.push_back({r.primitive.path_start, r.primitive.path_end});
     char line[256];
@@ -152,14 +191,13 @@ int run(const Options& o) {
     draw(o.out + name, scene, r.states, ws, {paths.back()}, line);
     last = r.states;
   };
-  std::unique_ptr<Policy> policy = make_policy(o);
   const EpisodeSummary summary = run_episode(env, *policy, scene, o.seed, observer);
   const std::string result = std::string(episode_end_name(summary.end)) + " after " +
                              std::to_string(summary.actions) + " actions";
   std::printf("%s; pictures in %s\n", result.c_str(), o.out.c_str());
   std::fprintf(log, "%s\n", result.c_str());
   std::fclose(log);
-  draw(o.out + "/episode.png", scene, last, ws, paths, o.policy + ": " + result);
+  draw(o.out + "/episode.png", scene, last, ws, paths, who + ": " + result);
   return summary.success() ? 0 : 3;
 }
 
