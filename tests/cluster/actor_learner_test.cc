@@ -123,15 +123,26 @@ TEST(ActorCoreTest, EveryKthEpisodeIsGreedyOnceWeightsArrived) {
   EXPECT_LE(count, 2);
 }
 
-TEST(LearnerCoreTest, OnlyGreedyEpisodesMeasureZeta) {
+// A learner whose curriculum moves mu after a window of 4 counted episodes.
+LearnerModel window_of_four() {
   LearnerModel m = small_learner_model();
   m.curriculum.window = 4;
-  LearnerCore learner(world(), {}, m, fresh_dir("flatslide_learner_greedy"));
+  return m;
+}
+
+// A successful exploring episode at 2 objects.
+protocol::EpisodeResult two_object_success() {
   protocol::EpisodeResult r;
   r.objects = 2;
   r.targets = 1;
   r.success = true;
   r.end = "success";
+  return r;
+}
+
+TEST(LearnerCoreTest, OnlyGreedyEpisodesMeasureZeta) {
+  LearnerCore learner(world(), {}, window_of_four(), fresh_dir("flatslide_learner_greedy"));
+  protocol::EpisodeResult r = two_object_success();
   for (int i = 0; i < 8; ++i) learner.on_episode(r);  // exploring: not counted
   EXPECT_EQ(learner.curriculum_mu(), 2);
   r.greedy = true;
@@ -166,14 +177,8 @@ TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
 }
 
 TEST(LearnerCoreTest, DemoStartEpisodesDoNotMoveTheCurriculum) {
-  LearnerModel m = small_learner_model();
-  m.curriculum.window = 4;
-  LearnerCore learner(world(), {}, m, fresh_dir("flatslide_learner_demo"));
-  protocol::EpisodeResult r;
-  r.objects = 2;
-  r.targets = 1;
-  r.success = true;
-  r.end = "success";
+  LearnerCore learner(world(), {}, window_of_four(), fresh_dir("flatslide_learner_demo"));
+  protocol::EpisodeResult r = two_object_success();
   r.from_demo_state = true;
   r.greedy = true;
   for (int i = 0; i < 8; ++i) learner.on_episode(r);

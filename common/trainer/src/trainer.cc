@@ -136,7 +136,10 @@ struct InProcessTrainer::Impl {
 
   Scene training_scene(uint64_t episode) {
     plan = curriculum ? curriculum->plan_episode() : EpisodePlan{tc.objects, tc.targets, false};
-    if (!tc.curriculum) plan.objects = tc.objects, plan.targets = tc.targets;
+    if (!tc.curriculum) {  // demo_starts alone: the controller decides only demo_start
+      plan.objects = tc.objects;
+      plan.targets = tc.targets;
+    }
     return random_scene(app.table, app.sim.workspace, app.scenes, plan.objects, plan.targets,
                         derive_seed(app.seed, episode));
   }
