@@ -46,3 +46,11 @@ if(TARGET flatslide_cluster)
   target_link_libraries(monitor PRIVATE flatslide_cluster flatslide_warnings)
   flatslide_help_test(monitor)
 endif()
+
+# q_probe: a learned agent's proposals and Q values, against the expert's action.
+if(TARGET flatslide_expert AND TARGET flatslide_trainer)
+  add_executable(q_probe q_probe.cc)
+  target_link_libraries(q_probe PRIVATE flatslide_trainer flatslide_expert flatslide_algo
+    flatslide_config flatslide_warnings)
+  flatslide_help_test(q_probe)
+endif()

@@ -28,7 +28,9 @@ void print_help() {
       "  --layer-norm 0|1 --seed S --algo NAME --max-objects N --no-progress\n"
       "Writes DIR/metrics.jsonl (episode, update, eval lines), DIR/config.yaml and\n"
       "DIR/train.yaml (what was used) and DIR/checkpoint/. --resume continues from\n"
-      "DIR/checkpoint. Prints the final evaluation as a JSON line.");
+      "DIR/checkpoint. DIR/best/agent: the weights of the best periodic evaluation\n"
+      "(scored on --eval-suite too). Prints the final evaluation as a JSON line:\n"
+      "the final weights' figures, then best_* those of the best weights.");
 }
 
 struct Args {
@@ -106,9 +108,16 @@ int run(const Args& a) {
   std::ofstream(s.trainer.out_dir + "/config.yaml") << dump_app_config(app);
   std::ofstream(s.trainer.out_dir + "/train.yaml") << dump_train_settings(s);
   const EvalResult r = trainer.run();
+  const BestResult best = trainer.best();
   std::printf("{\"eval_episodes\": %d, \"success_rate\": %.4f, \"mean_actions\": %.3f, "
-              "\"falls\": %d}\n",
-              r.episodes, r.success_rate, r.mean_actions, r.falls);
+              "\"falls\": %d, \"best_env_steps\": %lld, \"best_eval_success_rate\": %.4f",
+              r.episodes, r.success_rate, r.mean_actions, r.falls, (long long)best.env_steps,
+              best.eval_success_rate);
+  if (best.suite) {
+    std::printf(", \"best_success_rate\": %.4f, \"best_mean_actions\": %.3f, \"best_falls\": %d",
+                best.suite->success_rate, best.suite->mean_actions, best.suite->falls);
+  }
+  std::printf("}\n");
   return 0;
 }
 

@@ -37,7 +37,7 @@ workspace:                     # robot and camera placement, table frame
   camera_region: {x_min: -0.25, x_max: 0.25, y_min: -0.21, y_max: 0.21}  # m, area the camera (global masks) sees
 
 primitive:                     # bounds of the sliding primitive (k, d, theta)
-  d_min: 0.0                   # m, shortest drag distance
+  d_min: 0.01                  # m, shortest drag distance (no zero-length slides)
   d_max: 0.15                  # m, longest drag distance
 
 task:                          # success judgement

@@ -18,7 +18,7 @@ trainer:                         # the in-process trainer (tools/train)
   log_every_updates: 200         # count, "update" metric lines period
   out_dir: "runs/latest"         # path, metrics.jsonl, config files, checkpoint/
   progress: true                 # bool, progress line on stderr
-  demo_episodes: 300             # count, scripted-expert episodes in the demo buffer
+  demo_episodes: 3000            # count, scripted-expert episodes in the demo buffer (about 1 min per 1000, in the wall budget)
   eval_suite: "deploy/suites/r3.yaml"  # path, suite file for a final evaluation ("" = none)
   checkpoint_every_steps: 5000   # count, checkpoint period in environment steps (0 = end only)
   curriculum: false              # bool, Algorithm 1's curriculum decides objects, targets, exploration
@@ -53,12 +53,13 @@ agent:                           # the learner; TD3 settings below serve every a
   critic_head: [128]             # widths, critic head
   layer_norm: true               # bool, LayerNorm after every hidden layer
   preact_penalty: 0.01           # unitless, mean(u^2) weight keeping tanh(u) unsaturated
+  bc_weight: 1.0                 # unitless, Q-filtered behaviour cloning toward stored actions (ours, qtd3); 0 = the paper's actor loss
   actor_lr: 0.0003               # Adam learning rate of the policy
   critic_lr: 0.0003              # Adam learning rate of the critics
   tau: 0.005                     # unitless, Polyak factor of the target networks
   policy_delay: 2                # count, critic updates per policy update
-  target_noise: 0.1              # action units, std of the target policy smoothing
-  target_noise_clip: 0.3         # action units, its clip
+  target_noise: 0.03             # action units, std of the target policy smoothing (0.03 of a_d is 2 mm)
+  target_noise_clip: 0.1         # action units, its clip
   grad_clip: 10.0                # global gradient norm
   seed: 1                        # weight initialisation
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,6 +175,43 @@ TEST(InProcessTrainerTest, DemoStartsWithoutCurriculumKeepTheObjectCount) {
       EXPECT_EQ(demo, 0);
     }
   }
+}
+
+// The best periodic evaluation's weights are kept in <out>/best: loaded into
+// a fresh trainer's agent, they score what they scored when chosen, and that
+// is the highest score of the run's evaluations.
+TEST(InProcessTrainerTest, KeepsTheWeightsOfTheBestEvaluation) {
+  const std::string dir = ::testing::TempDir() + "/flatslide_trainer_best";
+  std::filesystem::remove_all(dir);
+  TrainerConfig t = short_run(dir);
+  t.env_steps = 300;
+  t.eval_every_steps = 50;
+  t.eval_episodes = 4;
+  AppConfig app;
+  InProcessTrainer trainer(app, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  trainer.run();
+  const BestResult best = trainer.best();
+  ASSERT_GE(best.env_steps, 50);
+  EXPECT_FALSE(best.suite.has_value());  // no eval_suite
+  double highest = -1;
+  std::ifstream in(dir + "/metrics.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find("\"success_rate\":");
+    if (line.find("\"type\":\"eval\"") == std::string::npos || at == std::string::npos) continue;
+    highest = std::max(highest, std::stod(line.substr(at + 15)));
+  }
+  EXPECT_DOUBLE_EQ(best.eval_success_rate, highest);
+  std::ifstream file(dir + "/best/eval.txt");
+  std::string key;
+  int64_t steps = 0;
+  ASSERT_TRUE(file >> key >> steps);
+  EXPECT_EQ(steps, best.env_steps);
+
+  TrainerConfig other = short_run(dir + "_reload");
+  InProcessTrainer reloaded(app, other, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  reloaded.learner().load(dir + "/best/agent");
+  const EvalResult again = reloaded.evaluate(t.eval_episodes, t.objects, t.targets, app.seed);
+  EXPECT_DOUBLE_EQ(again.success_rate, best.eval_success_rate);
 }
 
 TEST(InProcessTrainerTest, ResumingWithoutACheckpointSaysSo) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "flatslide/behaviour_clone.h"
 #include "flatslide/observation.h"
 #include "flatslide/random.h"
 
@@ -139,7 +140,10 @@ double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
   for (int i = 0; i < 2; ++i) {
     nets[i]->zero_grad();
     const auto q = nets[i]->forward(b.x, b.offsets, b.executed, extra_);
-    if (i == 0) stats.q_mean = q.mean();
+    if (i == 0) {
+      stats.q_mean = q.mean();
+      q_data_.assign(q.data(), q.data() + q.size());
+    }
     loss += nn::mse_loss<float>(q, target, grad_);
     nets[i]->backward(grad_);
     const double norm = nn::clip_grad_norm(nets[i]->params(), config_.grad_clip);
@@ -149,10 +153,35 @@ double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
   return loss;
 }
 
-double OursAgent::actor_step(const AgentBatch& b) {
+double OursAgent::clone_step(const AgentBatch& b, const nn::Mat<float>& a,
+                             const nn::CRef<float>& q, nn::Mat<float>& d_a,
+                             UpdateStats& stats) {
+  if (config_.bc_weight <= 0 || b.size() == 0 || q_data_.size() != size_t(b.size())) return 0;
+  std::vector<CloneSample> samples;
+  std::vector<int> place;
+  samples.reserve(b.size());
+  for (int s = 0; s < b.size(); ++s) {
+    const int p = position_[b.executed[s]];
+    if (p < 0) continue;  // the executed object is not slidable in s (no proposal)
+    samples.push_back({a(0, p), a(1, p), b.action(0, s), b.action(1, s), q_data_[s], q(0, p)});
+    place.push_back(p);
+  }
+  const CloneResult r = behaviour_clone(samples, config_.bc_weight);
+  for (size_t i = 0; i < place.size(); ++i) {
+    d_a(0, place[i]) += r.grad[i].d_a_d;
+    d_a(1, place[i]) += r.grad[i].d_a_theta;
+  }
+  stats.bc_share = double(r.cloned) / b.size();
+  return r.loss;
+}
+
+double OursAgent::actor_step(const AgentBatch& b, UpdateStats& stats) {
   query_.clear();
+  position_.assign(b.x.cols(), -1);
   for (int j = 0; j < b.x.cols(); ++j) {
-    if (ObservationBuilder::slidable(b.x.col(j).data())) query_.push_back(j);
+    if (!ObservationBuilder::slidable(b.x.col(j).data())) continue;
+    position_[j] = static_cast<int>(query_.size());
+    query_.push_back(j);
   }
   if (query_.empty()) return 0;
   const int count = static_cast<int>(query_.size());
@@ -162,21 +191,25 @@ double OursAgent::actor_step(const AgentBatch& b) {
   const nn::Mat<float> a = squash(u);
   critic_inputs(a, extra_);
   q1_.zero_grad();
-  const auto q = q1_.forward(b.x, b.offsets, query_, extra_);
+  const nn::Mat<float> q = q1_.forward(b.x, b.offsets, query_, extra_);
   const float reg = float(config_.preact_penalty);
-  const double loss = -q.mean() + reg * u.squaredNorm() / count;
+  double loss = -q.mean() + reg * u.squaredNorm() / count;
   grad_.setConstant(1, count, -1.0f / float(count));
   const auto d_extra = q1_.backward(grad_);
-  // Chain rule back to u: through (a_d, cos pi a_theta, sin pi a_theta),
-  // then tanh, plus the pre-activation penalty.
-  nn::Mat<float> d_u(kActionDim, count);
+  // Chain rule back to a: through (a_d, cos pi a_theta, sin pi a_theta).
+  nn::Mat<float> d_a(kActionDim, count);
   for (int j = 0; j < count; ++j) {
     const float theta = kPi * a(1, j);
-    const float d_ad = d_extra(0, j);
-    const float d_at =
-        kPi * (-std::sin(theta) * d_extra(1, j) + std::cos(theta) * d_extra(2, j));
-    d_u(0, j) = d_ad * (1 - a(0, j) * a(0, j)) + 2 * reg * u(0, j) / count;
-    d_u(1, j) = d_at * (1 - a(1, j) * a(1, j)) + 2 * reg * u(1, j) / count;
+    d_a(0, j) = d_extra(0, j);
+    d_a(1, j) = kPi * (-std::sin(theta) * d_extra(1, j) + std::cos(theta) * d_extra(2, j));
+  }
+  loss += clone_step(b, a, q, d_a, stats);
+  // Then through tanh to u, plus the pre-activation penalty.
+  nn::Mat<float> d_u(kActionDim, count);
+  for (int j = 0; j < count; ++j) {
+    for (int r = 0; r < kActionDim; ++r) {
+      d_u(r, j) = d_a(r, j) * (1 - a(r, j) * a(r, j)) + 2 * reg * u(r, j) / count;
+    }
   }
   actor_.backward(d_u);
   q1_.zero_grad();  // the actor loss must not move the critic
@@ -194,7 +227,7 @@ UpdateStats OursAgent::update(const AgentBatch& b, std::mt19937_64& rng) {
   stats.critic_loss = critic_step(b, y, stats);
   ++updates_;
   if (updates_ % config_.policy_delay == 0) {
-    stats.actor_loss = actor_step(b);
+    stats.actor_loss = actor_step(b, stats);
     stats.actor_updated = true;
     actor_target_.soft_update_from(actor_, config_.tau);
     q1_target_.soft_update_from(q1_, config_.tau);

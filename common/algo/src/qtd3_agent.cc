@@ -133,7 +133,7 @@ UpdateStats QTd3Agent::update(const std::vector<Transition>& transitions, std::m
   stats.critic_loss = td3_.critic_step(batch_, y_omega, stats) + psi_step(batch_, y_psi);
   ++td3_.updates_;
   if (td3_.updates_ % config_.policy_delay == 0) {
-    stats.actor_loss = td3_.actor_step(batch_);
+    stats.actor_loss = td3_.actor_step(batch_, stats);
     stats.actor_updated = true;
     td3_.actor_target_.soft_update_from(td3_.actor_, config_.tau);
     td3_.q1_target_.soft_update_from(td3_.q1_, config_.tau);

@@ -107,6 +107,7 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("layer_norm", layer_norm);
   a.actor.layer_norm = a.critic.layer_norm = layer_norm;
   r.read("preact_penalty", a.preact_penalty, closed(0, 10));
+  r.read("bc_weight", a.bc_weight, closed(0, 100));
   r.read("actor_lr", a.actor_lr, open_closed(0, 1));
   r.read("critic_lr", a.critic_lr, open_closed(0, 1));
   r.read("tau", a.tau, closed(0, 1));
@@ -224,7 +225,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  critic_encoder: " << widths(a.critic.encoder)
     << "\n  critic_head: " << widths(a.critic.head)
     << "\n  layer_norm: " << (a.actor.layer_norm ? "true" : "false")
-    << "\n  preact_penalty: " << d(a.preact_penalty) << "\n  actor_lr: " << d(a.actor_lr)
+    << "\n  preact_penalty: " << d(a.preact_penalty) << "\n  bc_weight: " << d(a.bc_weight)
+    << "\n  actor_lr: " << d(a.actor_lr)
     << "\n  critic_lr: " << d(a.critic_lr) << "\n  tau: " << d(a.tau)
     << "\n  policy_delay: " << a.policy_delay << "\n  target_noise: " << d(a.target_noise)
     << "\n  target_noise_clip: " << d(a.target_noise_clip) << "\n  grad_clip: " << d(a.grad_clip)

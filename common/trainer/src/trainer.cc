@@ -19,6 +19,7 @@
 #include "flatslide/rollout.h"
 #include "flatslide/scenegen.h"
 #include "flatslide/scene_file.h"
+#include "best_weights.h"
 #include "metrics.h"
 
 namespace flatslide {
@@ -94,6 +95,10 @@ struct InProcessTrainer::Impl {
   UpdateStats last;
   EvalResult last_eval;
   Clock::time_point start = Clock::now(), last_progress = start;
+  AgentConfig agent_config;        // to build an agent for the best weights
+  ObservationConfig observation;
+  BestWeights best;
+  BestResult best_result;
 
   Impl(const AppConfig& a, const TrainerConfig& t, const AgentConfig& ac,
        const ObservationConfig& ob, const ReplayConfig& rc)
@@ -104,7 +109,8 @@ struct InProcessTrainer::Impl {
         sampler(buffer, demo, t.demo_episodes > 0 ? rc.demo_fraction : 0.0),
         recorder(rc.n_step, rc.gamma), recorder_n_step(rc.n_step), recorder_gamma(rc.gamma),
         random_policy(a.seed), update_rng(a.seed + 7),
-        metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume) {
+        metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume),
+        agent_config(ac), observation(ob), best(t.out_dir) {
     check_slots(ac, t);
     if (t.curriculum) {
       curriculum.emplace(t.curriculum_config, a.seed + 11);
@@ -155,6 +161,8 @@ struct InProcessTrainer::Impl {
            Clock::now() - start >= std::chrono::duration<double, std::ratio<60>>(tc.wall_minutes);
   }
   EvalResult greedy_episodes(const std::vector<Scene>& scenes, uint64_t seed);
+  // The best weights (best.agent_dir()) on every scene of a suite file.
+  EvalResult best_on_suite(const std::string& path);
   void save(const std::filesystem::path& dir);
   void load(const std::filesystem::path& dir);
   void run_episode_step();
@@ -318,6 +326,7 @@ EvalResult InProcessTrainer::run() {
     s.log_episode();
     if (s.tc.eval_every_steps > 0 && s.env_steps >= next_eval) {
       s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
+      s.best.offer(*s.agent, s.last_eval.success_rate, s.env_steps);
       next_eval += s.tc.eval_every_steps;
     }
     if (s.tc.checkpoint_every_steps > 0 && s.env_steps >= next_checkpoint) {
@@ -327,9 +336,27 @@ EvalResult InProcessTrainer::run() {
   }
   save_checkpoint();
   s.last_eval = evaluate(s.tc.eval_episodes, s.tc.objects, s.tc.targets, s.app.seed);
+  const bool final_is_best = s.best.offer(*s.agent, s.last_eval.success_rate, s.env_steps);
   s.progress(true);
-  if (!s.tc.eval_suite.empty()) return evaluate_suite(s.tc.eval_suite);
-  return s.last_eval;
+  s.best_result = {s.best.env_steps(), s.best.success_rate(), std::nullopt};
+  if (s.tc.eval_suite.empty()) return s.last_eval;
+  const EvalResult final_suite = evaluate_suite(s.tc.eval_suite);
+  s.best_result.suite = final_is_best ? final_suite : s.best_on_suite(s.tc.eval_suite);
+  return final_suite;
+}
+
+BestResult InProcessTrainer::best() const { return impl_->best_result; }
+
+EvalResult InProcessTrainer::Impl::best_on_suite(const std::string& path) {
+  std::unique_ptr<Agent> saved =
+      make_agent(agent_config, observation, app.sim.workspace, app.task, app.sim.primitive);
+  saved->load(best.agent_dir());
+  const Suite suite = load_suite_file(path);
+  const EpisodeTally t = run_agent_episodes(eval_env, *saved, suite.scenes, app.seed);
+  const EvalResult r{t.episodes, t.success_rate(), t.mean_actions(), t.falls};
+  metrics.eval(env_steps, updates, suite.name + "@best", r.episodes, r.success_rate,
+               r.mean_actions, r.falls);
+  return r;
 }
 
 EvalResult InProcessTrainer::Impl::greedy_episodes(const std::vector<Scene>& scenes,

@@ -19,6 +19,17 @@
 //   of s, not only the executed one: each object's proposed slide gets a
 //   gradient from each sampled state (our choice: more signal per sample,
 //   and every object's action matters because argmax may pick any of them).
+// Q-filtered behaviour cloning (ours, beyond the paper; bc_weight 0 = the
+//   paper's loss): the actor loss adds
+//   bc_weight * (1/B) sum_b [Q1(s_b, o^k, a_b) > Q1(s_b, o^k, pi(s_b, o^k))]
+//     * ((a_d - a_d,b)^2 + |e^{i pi a_theta} - e^{i pi a_theta,b}|^2)
+//   at each sample's executed object k, a_b its stored action (demonstration
+//   or earlier exploration): the policy moves toward a stored action only
+//   where the critic rates it above the policy's own (Nair et al. 2018's
+//   Q-filter, applied to every sample, since a sample need not say which
+//   buffer it came from). Why: the r3 runs without it settled on 1 cm
+//   slides (docs/learning.md); the gradient of Q alone did not find the
+//   demonstrations' long slides.
 // Delayed actor and target updates every policy_delay critic updates;
 // targets follow by Polyak averaging (tau). Gradients clipped by global norm.
 #pragma once
@@ -54,13 +65,16 @@ struct OursConfig {
   // to 94% with it, and without it stalled below 50%.
   SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true};
   double preact_penalty = 1e-2;
+  double bc_weight = 1.0;        // Q-filtered behaviour cloning (above); 0 = off
   SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true};
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
   double tau = 0.005;            // Polyak factor of the target networks
   int policy_delay = 2;          // critic updates per actor update
-  double target_noise = 0.1;     // std of the target policy smoothing, action units
-  double target_noise_clip = 0.3;
+  // Smaller than TD3's 0.1 / 0.3: the success window in d is a few cm
+  // (0.1 of a_d is 7 mm); 0.03 / 0.1 learned r3 faster (docs/learning.md).
+  double target_noise = 0.03;    // std of the target policy smoothing, action units
+  double target_noise_clip = 0.1;
   double grad_clip = 10.0;       // global gradient norm
   uint64_t seed = 1;             // weight initialisation
 };
@@ -83,6 +97,7 @@ struct UpdateStats {
   double q_mean = 0;        // mean Q1 at the executed actions
   double target_mean = 0;
   double critic_grad_norm = 0;
+  double bc_share = 0;      // share of the last actor update's samples cloned
   bool actor_updated = false;
 };
 
@@ -117,7 +132,11 @@ class OursAgent {
   static nn::Mat<float> squash(const nn::CRef<float>& u);
   void target_values(const AgentBatch& b, std::mt19937_64& rng, std::vector<float>& y);
   double critic_step(const AgentBatch& b, const std::vector<float>& y, UpdateStats& stats);
-  double actor_step(const AgentBatch& b);
+  double actor_step(const AgentBatch& b, UpdateStats& stats);
+  // Adds the Q-filtered behaviour-cloning term's gradient (w.r.t. a) to
+  // d_a for the executed objects; returns the term's loss.
+  double clone_step(const AgentBatch& b, const nn::Mat<float>& a, const nn::CRef<float>& q,
+                    nn::Mat<float>& d_a, UpdateStats& stats);
 
   OursConfig config_;
   PrimitiveConfig bounds_;
@@ -128,6 +147,8 @@ class OursAgent {
   // Scratch reused across calls.
   nn::Mat<float> extra_, grad_, empty_;
   std::vector<int> query_;
+  std::vector<float> q_data_;  // Q1 at the stored actions, from the last critic step
+  std::vector<int> position_;  // column of x -> its place in query_, or -1
 };
 
 }  // namespace flatslide

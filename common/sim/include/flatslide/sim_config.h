@@ -47,7 +47,7 @@ struct WorkspaceConfig {
 
 // Bounds of the sliding primitive (k, d, theta).
 struct PrimitiveConfig {
-  double d_min = 0.0;               // m
+  double d_min = 0.01;              // m (0.01: no zero-length slides, docs/learning.md)
   double d_max = 0.15;              // m
 };
 

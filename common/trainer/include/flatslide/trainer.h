@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "flatslide/agent.h"
@@ -47,7 +48,7 @@ struct TrainerConfig {
   // Scripted-expert episodes recorded into the demo buffer B_d before
   // training (Algorithm 1 line 4); batches then draw ReplayConfig::
   // demo_fraction from it. 0: no demonstrations.
-  int demo_episodes = 300;
+  int demo_episodes = 3000;
   // A suite file (deploy/suites/r3.yaml, ...) the final evaluation also runs
   // on, every scene of it; "" for none.
   std::string eval_suite = "deploy/suites/r3.yaml";
@@ -86,6 +87,15 @@ struct EvalResult {
   int falls = 0;
 };
 
+// The weights of the run's best periodic evaluation (TrainerConfig::
+// eval_every_steps, and the final one), kept in <out_dir>/best/agent; ties
+// keep the earlier weights. env_steps -1: no evaluation ran.
+struct BestResult {
+  int64_t env_steps = -1;           // when they were evaluated
+  double eval_success_rate = 0;     // on the trainer's evaluation scenes (fraction)
+  std::optional<EvalResult> suite;  // on eval_suite, when one is set
+};
+
 class InProcessTrainer {
  public:
   // The paper's method.
@@ -96,8 +106,10 @@ class InProcessTrainer {
   InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer, const AgentConfig& agent,
                    const ObservationConfig& observation, const ReplayConfig& replay);
   ~InProcessTrainer();
-  // Runs to env_steps; returns the last evaluation.
+  // Runs to env_steps; returns the last evaluation (of eval_suite when set).
   EvalResult run();
+  // After run(): the best weights' figures.
+  BestResult best() const;
   // Greedy evaluation on `episodes` scenes of `objects`/`targets` from
   // seeds derived from `seed` (the same scenes every call).
   EvalResult evaluate(int episodes, int objects, int targets, uint64_t seed);
