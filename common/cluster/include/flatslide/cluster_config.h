@@ -19,7 +19,7 @@ namespace flatslide {
 
 struct ReplayProcessConfig {
   ReplayServiceConfig service;
-  int demo_episodes = 300;               // expert demonstrations put into B_d at a fresh start
+  int demo_episodes = 1000;              // expert demonstrations put into B_d at a fresh start
   double samples_per_insert = 96;        // train samples per inserted transition (rate limiter)
   double tolerance = 4096;               // samples, the limiter's slack
   int64_t min_size_to_sample = 1000;     // transitions in B_t before the first batch
