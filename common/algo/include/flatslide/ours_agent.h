@@ -27,9 +27,12 @@
 //   or earlier exploration): the policy moves toward a stored action only
 //   where the critic rates it above the policy's own (Nair et al. 2018's
 //   Q-filter, applied to every sample, since a sample need not say which
-//   buffer it came from). Why: the r3 runs without it settled on 1 cm
+//   buffer it came from). Q1 at the stored action is the critic step's own
+//   forward (before that step's critic update), Q1 at pi the actor step's
+//   (after it): one update apart. Why: the r3 runs without it settled on 1 cm
 //   slides (docs/learning.md); the gradient of Q alone did not find the
-//   demonstrations' long slides.
+//   demonstrations' long slides. Its own effect is not measured apart (the
+//   r3 gain came mostly from more demonstrations; docs/learning.md).
 // Delayed actor and target updates every policy_delay critic updates;
 // targets follow by Polyak averaging (tau). Gradients clipped by global norm.
 #pragma once
