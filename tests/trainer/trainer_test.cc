@@ -183,6 +183,9 @@ TEST(InProcessTrainerTest, DemoStartsWithoutCurriculumKeepTheObjectCount) {
 TEST(InProcessTrainerTest, KeepsTheWeightsOfTheBestEvaluation) {
   const std::string dir = ::testing::TempDir() + "/flatslide_trainer_best";
   std::filesystem::remove_all(dir);
+  // An earlier run's best in the folder: a fresh run must not keep it.
+  std::filesystem::create_directories(dir + "/best");
+  std::ofstream(dir + "/best/eval.txt") << "env_steps 7\nsuccess_rate 1.5\n";
   TrainerConfig t = short_run(dir);
   t.env_steps = 300;
   t.eval_every_steps = 50;

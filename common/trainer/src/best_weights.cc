@@ -6,7 +6,12 @@
 
 namespace flatslide {
 
-BestWeights::BestWeights(const std::filesystem::path& out_dir) : dir_(out_dir / "best") {
+BestWeights::BestWeights(const std::filesystem::path& out_dir, bool resume)
+    : dir_(out_dir / "best") {
+  if (!resume) {
+    std::filesystem::remove_all(dir_);
+    return;
+  }
   const std::filesystem::path file = dir_ / "eval.txt";
   if (!std::filesystem::exists(file)) return;
   std::ifstream in(file);

@@ -15,8 +15,9 @@ namespace flatslide {
 
 class BestWeights {
  public:
-  // Reads <out_dir>/best/eval.txt when it exists (a resumed run keeps its best).
-  explicit BestWeights(const std::filesystem::path& out_dir);
+  // resume: reads <out_dir>/best/eval.txt when it exists (a resumed run
+  // keeps its best); otherwise removes <out_dir>/best, an earlier run's.
+  BestWeights(const std::filesystem::path& out_dir, bool resume);
   // Saves `agent` when `success_rate` beats every earlier offer (ties keep
   // the earlier weights). Returns whether it saved.
   bool offer(Agent& agent, double success_rate, int64_t env_steps);

@@ -110,7 +110,7 @@ struct InProcessTrainer::Impl {
         recorder(rc.n_step, rc.gamma), recorder_n_step(rc.n_step), recorder_gamma(rc.gamma),
         random_policy(a.seed), update_rng(a.seed + 7),
         metrics(t.out_dir + "/metrics.jsonl", /*append=*/t.resume),
-        agent_config(ac), observation(ob), best(t.out_dir) {
+        agent_config(ac), observation(ob), best(t.out_dir, t.resume) {
     check_slots(ac, t);
     if (t.curriculum) {
       curriculum.emplace(t.curriculum_config, a.seed + 11);
