@@ -38,9 +38,10 @@ void print_help() {
       "\n"
       "For scenes I .. I+N-1 of the suite (default deploy/suites/r3.yaml, 0, 8), at\n"
       "the start state: each object's proposal (d m, theta rad, table frame) and Q1\n"
-      "of it, T marking targets; the object the greedy agent slides; and the\n"
-      "scripted expert's first action with Q1 of it. The agent is the paper's\n"
-      "method (agent.algorithm ours) with the settings of --train-config.");
+      "of it (nan: not slidable), T marking targets; the object the greedy agent\n"
+      "slides; and the scripted expert's first action with Q1 of it. The agent is\n"
+      "the paper's method (agent.algorithm ours) with the settings of\n"
+      "--train-config.");
 }
 
 bool parse(int argc, char** argv, Options& o, bool& help) {
@@ -107,7 +108,7 @@ void probe(OursLearner& learner, SlideEnv& env, const Scene& scene, int index) {
     c.a_theta = a(1, j);
     const SlideAction s = agent.to_slide(c);
     std::printf("  object %d %s proposal d=%.3f theta=%+.2f  Q1 %7.2f\n", j,
-                scene.objects[j].target ? "T" : " ", s.distance, s.angle, q1_of(agent, xs, s));
+                scene.objects[j].target ? "T" : " ", s.distance, s.angle, greedy.q[j]);
   }
   ScriptedExpert expert;
   expert.begin_episode(env, 1);

@@ -160,7 +160,9 @@ struct InProcessTrainer::Impl {
     return tc.wall_minutes > 0 &&
            Clock::now() - start >= std::chrono::duration<double, std::ratio<60>>(tc.wall_minutes);
   }
-  EvalResult greedy_episodes(const std::vector<Scene>& scenes, uint64_t seed);
+  // Greedy episodes of `who` (the training agent unless given).
+  EvalResult greedy_episodes(const std::vector<Scene>& scenes, uint64_t seed,
+                             Agent* who = nullptr);
   // The best weights (best.agent_dir()) on every scene of a suite file.
   EvalResult best_on_suite(const std::string& path);
   void save(const std::filesystem::path& dir);
@@ -352,16 +354,15 @@ EvalResult InProcessTrainer::Impl::best_on_suite(const std::string& path) {
       make_agent(agent_config, observation, app.sim.workspace, app.task, app.sim.primitive);
   saved->load(best.agent_dir());
   const Suite suite = load_suite_file(path);
-  const EpisodeTally t = run_agent_episodes(eval_env, *saved, suite.scenes, app.seed);
-  const EvalResult r{t.episodes, t.success_rate(), t.mean_actions(), t.falls};
+  const EvalResult r = greedy_episodes(suite.scenes, app.seed, saved.get());
   metrics.eval(env_steps, updates, suite.name + "@best", r.episodes, r.success_rate,
                r.mean_actions, r.falls);
   return r;
 }
 
 EvalResult InProcessTrainer::Impl::greedy_episodes(const std::vector<Scene>& scenes,
-                                                  uint64_t seed) {
-  const EpisodeTally t = run_agent_episodes(eval_env, *agent, scenes, seed);
+                                                  uint64_t seed, Agent* who) {
+  const EpisodeTally t = run_agent_episodes(eval_env, who ? *who : *agent, scenes, seed);
   return {t.episodes, t.success_rate(), t.mean_actions(), t.falls};
 }
 
