@@ -7,7 +7,7 @@
 // object position error after the primitive and the disagreements on which
 // objects fell are reported.
 //
-// Usage: sim_bench [--scenes N] [--primitives M] [--seed S]
+// Usage: sim_bench --help
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +27,8 @@ struct Options {
   int scenes = 6;
   int primitives = 5;
   uint64_t seed = 7;
+  int only_objects = 0;   // 3, 6 or 9: measure that count only (0 = all three)
+  bool reference = true;  // replay every primitive on the 1 ms reference
   AppConfig app;  // the settings under test: --config file, then overrides
 };
 
@@ -99,9 +101,14 @@ Figures run(int n_objects, const Options& o) {
       f.max_contacts = std::max(f.max_contacts, r.max_contacts);
       f.contacts += r.mean_contacts * r.mj_steps;
       if (std::getenv("SIM_BENCH_VERBOSE")) {
-        std::fprintf(stderr, "n=%d scene %d primitive %d: object %d d %.3f theta %.2f\n", n_objects, s,
-                     p, a.object, a.distance, a.angle);
+        std::fprintf(stderr,
+                     "n=%d scene %d primitive %d: object %d d %.3f theta %.2f cpu %.2f ms "
+                     "steps %d iters %.1f contacts %.1f\n",
+                     n_objects, s, p, a.object, a.distance, a.angle,
+                     1000 * (cpu_seconds() - t0), r.mj_steps, r.mean_solver_iterations,
+                     r.mean_contacts);
       }
+      if (!o.reference) continue;
       ref.restore(start);
       ref.slide(a);
       compare(sim.object_states(), ref.object_states(), f);
@@ -115,7 +122,11 @@ int parse(int argc, char** argv, Options& o) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::printf("usage: sim_bench [--config FILE] [--scenes N] [--primitives M] [--seed S]\n"
-                  "                 [--timestep S] [--sleep 0|1] [--drag-speed M_S] [--drag-accel M_S2]\n"
+                  "                 [--only 3|6|9] [--reference 0|1]\n"
+                  "                 [--timestep S] [--sleep 0|1] [--wake M] [--tolerance T]\n"
+                  "                 [--iterations N] [--drag-speed M_S] [--drag-accel M_S2]\n"
+                  "--only: one object count (the others print null); --reference 0: no\n"
+                  "accuracy replay (for profiling the fast settings alone; accuracy prints null).\n"
                   "Primitives per CPU second at 3/6/9 objects and the deviation of the\n"
                   "default physics from a 1 ms reference; last line is JSON.\n");
       return 0;
@@ -131,6 +142,11 @@ int parse(int argc, char** argv, Options& o) {
     else if (a == "--config") o.app = load_app_config(v);
     else if (a == "--timestep") o.app.sim.physics.timestep = std::atof(v);
     else if (a == "--sleep") o.app.sim.physics.sleep_far_objects = std::atoi(v) != 0;
+    else if (a == "--only") o.only_objects = std::atoi(v);
+    else if (a == "--reference") o.reference = std::atoi(v) != 0;
+    else if (a == "--wake") o.app.sim.physics.wake_distance = std::atof(v);
+    else if (a == "--tolerance") o.app.sim.physics.solver_tolerance = std::atof(v);
+    else if (a == "--iterations") o.app.sim.physics.solver_iterations = std::atoi(v);
     else if (a == "--drag-speed") o.app.sim.pusher.drag_speed = std::atof(v);
     else if (a == "--drag-accel") o.app.sim.pusher.drag_accel = std::atof(v);
     else {
@@ -154,25 +170,42 @@ int run_bench(int argc, char** argv) {
   Figures total;
   const int counts[3] = {3, 6, 9};
   for (int c = 0; c < 3; ++c) {
+    if (o.only_objects != 0 && o.only_objects != counts[c]) continue;
     const Figures f = run(counts[c], o);
     rate[c] = f.primitives / f.cpu_s;
     std::printf("n=%d: %d primitives, %.1f ms CPU each, %.0f steps each (%.1f solver "
-                "iterations, %.1f contacts, at most %d), %.1f/s; max dev %.2f mm, mean %.3f mm, "
-                "fall mismatches %d\n",
+                "iterations, %.1f contacts, at most %d), %.1f/s",
                 counts[c], f.primitives, 1000 * f.cpu_s / f.primitives,
                 double(f.steps) / f.primitives, f.solver_iterations / f.steps, f.contacts / f.steps, f.max_contacts,
-                rate[c], f.max_dev_mm,
-                f.sum_dev_mm / std::max(1, f.dev_count), f.fall_mismatches);
+                rate[c]);
+    if (o.reference) {
+      std::printf("; max dev %.2f mm, mean %.3f mm, fall mismatches %d", f.max_dev_mm,
+                  f.sum_dev_mm / std::max(1, f.dev_count), f.fall_mismatches);
+    }
+    std::printf("\n");
     total.max_dev_mm = std::max(total.max_dev_mm, f.max_dev_mm);
     total.sum_dev_mm += f.sum_dev_mm;
     total.dev_count += f.dev_count;
     total.fall_mismatches += f.fall_mismatches;
   }
-  std::printf("{\"primitives_per_cpu_s_n3\": %.1f, \"primitives_per_cpu_s_n6\": %.1f, "
-              "\"primitives_per_cpu_s_n9\": %.1f, \"max_dev_mm\": %.3f, \"mean_dev_mm\": %.4f, "
-              "\"fall_mismatches\": %d}\n",
-              rate[0], rate[1], rate[2], total.max_dev_mm,
-              total.sum_dev_mm / std::max(1, total.dev_count), total.fall_mismatches);
+  // Counts not measured (--only) and accuracy not measured (--reference 0)
+  // print null.
+  auto figure = [](bool measured, double v, const char* format) {
+    char text[32] = "null";
+    if (measured) std::snprintf(text, sizeof(text), format, v);
+    return std::string(text);
+  };
+  std::string rates[3];
+  for (int c = 0; c < 3; ++c) {
+    rates[c] = figure(o.only_objects == 0 || o.only_objects == counts[c], rate[c], "%.1f");
+  }
+  std::printf("{\"primitives_per_cpu_s_n3\": %s, \"primitives_per_cpu_s_n6\": %s, "
+              "\"primitives_per_cpu_s_n9\": %s, \"max_dev_mm\": %s, \"mean_dev_mm\": %s, "
+              "\"fall_mismatches\": %s}\n",
+              rates[0].c_str(), rates[1].c_str(), rates[2].c_str(),
+              figure(o.reference, total.max_dev_mm, "%.3f").c_str(),
+              figure(o.reference, total.sum_dev_mm / std::max(1, total.dev_count), "%.4f").c_str(),
+              figure(o.reference, total.fall_mismatches, "%.0f").c_str());
   return 0;
 }
 }  // namespace

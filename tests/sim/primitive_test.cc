@@ -60,6 +60,26 @@ TEST(FallTest, ObjectWithCentreOfMassPastTheEdgeFalls) {
   }
 }
 
+// The centre of mass decides at any yaw, which needs support along every
+// edge that crosses the table edge (a model with table contacts on only some
+// edges let triangles with the centre 2-4 mm inside tip over at most yaws).
+TEST(FallTest, CentreOfMassDecidesAtEveryYaw) {
+  const TableSpec table;
+  const double edge = table.size_x / 2;
+  for (ShapeKind kind : kAllShapeKinds) {
+    for (double yaw : {0.4, 1.0, 1.6, 2.6}) {
+      for (double offset : {-0.004, 0.004}) {  // m, planned centroid end past x_max
+        Simulator sim(SimConfig{}, one_object_scene(kind, edge - 0.10, 0.0, yaw));
+        const double x0 = sim.object_states()[0].pose.x;
+        sim.slide({0, edge + offset - x0, 0.0});
+        EXPECT_EQ(sim.object_states()[0].fell, offset > 0)
+            << shape_name(kind) << " yaw " << yaw << ", centroid planned " << offset * 1000
+            << " mm past the edge";
+      }
+    }
+  }
+}
+
 TEST(ReachTest, PressPointOutOfReachIsRejectedAndChangesNothing) {
   SimConfig config;
   config.workspace.robot_base = {0.0, -0.7};  // far away: nothing in reach

@@ -1,7 +1,9 @@
 // Sleeping: while a primitive runs, every object but the pressed one is
-// taken out of collision and gravity, and woken as soon as the bounding box
-// of anything awake (the pad, an awake object) comes within
-// PhysicsConfig::wake_distance of its bounding box; checked every step. MuJoCo 2.2 has no sleeping of its own.
+// taken out of collision and gravity, and woken as soon as the footprint of
+// anything awake (the pad, an awake object) comes within
+// PhysicsConfig::wake_distance of its footprint; checked every step, boxes
+// first, then the convex footprints (a separating-axis test, which errs
+// toward waking). MuJoCo 2.2 has no sleeping of its own.
 // A sleeping object has zero velocity, no contacts and no net force, so it
 // stays exactly where it was.
 #include <algorithm>
@@ -44,8 +46,16 @@ Rect Simulator::Impl::pad_bounds() const {
 
 void Simulator::Impl::refresh_bounds() {
   for (size_t i = 0; i < slots.size(); ++i) {
-    if (!asleep[i] && !frozen[i]) bounds[i] = bounding_rect(current_footprint(static_cast<int>(i)));
+    if (asleep[i] || frozen[i]) continue;
+    shapes[i] = current_footprint(static_cast<int>(i));
+    bounds[i] = bounding_rect(shapes[i]);
   }
+}
+
+bool Simulator::Impl::near_awake(const Rect& box, const Polygon& shape, size_t k) const {
+  const double wake = config.physics.wake_distance;
+  if (!rects_overlap(box, awake_bounds[k], wake)) return false;
+  return awake_shapes[k] == nullptr || convex_overlap(shape, *awake_shapes[k], wake);
 }
 
 void Simulator::Impl::sleep_all_but(int pressed) {
@@ -56,27 +66,33 @@ void Simulator::Impl::sleep_all_but(int pressed) {
     if (frozen[i] || k == pressed) continue;
     set_asleep(k, true);
     sleeper_bounds[i] = bounds[i];
+    sleeper_shapes[i] = shapes[i];
   }
   wake_touched();
 }
 
 void Simulator::Impl::wake_touched() {
   if (!config.physics.sleep_far_objects) return;
-  const double wake = config.physics.wake_distance;
-  // Bounding boxes of everything awake: the pad and the awake objects
-  // (bounds[] as of the last refresh_bounds()).
+  // Everything awake: the pad (its box is its footprint) and the awake
+  // objects (as of the last refresh_bounds()).
   awake_bounds.assign(1, pad_bounds());
+  awake_shapes.assign(1, nullptr);
   for (size_t i = 0; i < slots.size(); ++i) {
-    if (!asleep[i] && !frozen[i]) awake_bounds.push_back(bounds[i]);
+    if (asleep[i] || frozen[i]) continue;
+    awake_bounds.push_back(bounds[i]);
+    awake_shapes.push_back(&shapes[i]);
   }
   // A sleeper near anything awake wakes, and may wake its own neighbours.
   for (size_t next = 0; next < awake_bounds.size(); ++next) {
-    const Rect awake = awake_bounds[next];
     for (size_t j = 0; j < slots.size(); ++j) {
-      if (!asleep[j] || frozen[j] || !rects_overlap(awake, sleeper_bounds[j], wake)) continue;
+      if (!asleep[j] || frozen[j] || !near_awake(sleeper_bounds[j], sleeper_shapes[j], next)) {
+        continue;
+      }
       set_asleep(static_cast<int>(j), false);
       bounds[j] = sleeper_bounds[j];
-      awake_bounds.push_back(sleeper_bounds[j]);
+      shapes[j] = sleeper_shapes[j];
+      awake_bounds.push_back(bounds[j]);
+      awake_shapes.push_back(&shapes[j]);
     }
   }
 }
@@ -86,27 +102,32 @@ void Simulator::Impl::sleep_resting() {
   const PusherConfig& p = config.pusher;
   const int needed =
       std::max(1, static_cast<int>(std::ceil(p.settle_hold / model->opt.timestep)));
-  // Bounding boxes of what moves: the pad and awake objects not yet still.
+  // What moves: the pad and awake objects not yet still.
   awake_bounds.assign(1, pad_bounds());
+  awake_shapes.assign(1, nullptr);
   for (size_t i = 0; i < slots.size(); ++i) {
     if (asleep[i] || frozen[i]) continue;
     const int k = static_cast<int>(i);
     const bool still = object_speed(k) < p.settle_speed && object_spin(k) < p.settle_spin;
     still_steps[i] = still ? still_steps[i] + 1 : 0;
-    if (still_steps[i] < needed || k == pressed) awake_bounds.push_back(bounds[i]);
+    if (still_steps[i] < needed || k == pressed) {
+      awake_bounds.push_back(bounds[i]);
+      awake_shapes.push_back(&shapes[i]);
+    }
   }
   // An awake object that has been still long enough, away from anything that
   // moves, goes back to sleep.
   for (size_t i = 0; i < slots.size(); ++i) {
     const int k = static_cast<int>(i);
     if (asleep[i] || frozen[i] || k == pressed || still_steps[i] < needed) continue;
-    const bool near_motion =
-        std::any_of(awake_bounds.begin(), awake_bounds.end(), [&](const Rect& r) {
-          return rects_overlap(bounds[i], r, config.physics.wake_distance);
-        });
+    bool near_motion = false;
+    for (size_t m = 0; m < awake_bounds.size() && !near_motion; ++m) {
+      near_motion = near_awake(bounds[i], shapes[i], m);
+    }
     if (!near_motion) {
       set_asleep(k, true);
       sleeper_bounds[i] = bounds[i];
+      sleeper_shapes[i] = shapes[i];
     }
   }
 }
