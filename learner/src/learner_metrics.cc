@@ -19,11 +19,12 @@ void LearnerMetrics::episode(const LearnerCounters& c, const protocol::EpisodeRe
   std::fprintf(file_,
                "{\"type\":\"episode\",\"env_steps\":%lld,\"episode\":%lld,\"objects\":%d,"
                "\"targets\":%d,\"actions\":%d,\"end\":\"%s\",\"success\":%s,"
-               "\"curriculum/mu\":%d,\"actor\":%u,\"demo_start\":%s,\"weights_version\":%llu,"
-               "\"updates\":%lld}\n",
+               "\"curriculum/mu\":%d,\"actor\":%u,\"demo_start\":%s,\"greedy\":%s,"
+               "\"weights_version\":%llu,\"updates\":%lld}\n",
                (long long)c.env_steps, (long long)c.episodes, r.objects, r.targets, r.actions,
                r.end.c_str(), r.success ? "true" : "false", mu, r.actor_id,
-               r.from_demo_state ? "true" : "false", (unsigned long long)r.weights_version,
+               r.from_demo_state ? "true" : "false", r.greedy ? "true" : "false",
+               (unsigned long long)r.weights_version,
                (long long)c.updates);
   std::fflush(file_);
 }
