@@ -44,10 +44,10 @@ struct Simulator::Impl {
   std::array<int, 3> pusher_dof{};
   std::vector<bool> asleep;   // collisions off, gravity cancelled
   std::vector<bool> frozen;   // fell far below the table: out of the simulation
-  std::vector<Rect> sleeper_bounds;  // table frame, footprint box when put to sleep
-  std::vector<Rect> bounds;          // table frame, footprint box of each awake object
-  std::vector<Polygon> sleeper_shapes;  // table frame, footprint when put to sleep
-  std::vector<Polygon> shapes;          // table frame, footprint of each awake object
+  // Table frame, footprint and its box of each object, refreshed every step
+  // while it is awake; a sleeper does not move, so its entries stay exact.
+  std::vector<Polygon> shapes;
+  std::vector<Rect> bounds;
   std::vector<Rect> awake_bounds;       // scratch for wake_touched and sleep_resting
   std::vector<const Polygon*> awake_shapes;  // scratch, beside awake_bounds
   std::vector<int> still_steps;      // consecutive still steps of each object
@@ -80,8 +80,8 @@ struct Simulator::Impl {
   // read them).
   void refresh_bounds();
   Rect pad_bounds() const;
-  // Whether object i's footprint (as asleep: sleeper_*; awake: bounds and
-  // shapes) is within wake_distance of entry k of awake_bounds/awake_shapes.
+  // Whether a footprint (`shape`, its box `box`) is within wake_distance of
+  // entry k of awake_bounds/awake_shapes.
   bool near_awake(const Rect& box, const Polygon& shape, size_t k) const;
   void wake_touched();
   void sleep_resting();

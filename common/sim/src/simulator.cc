@@ -35,8 +35,6 @@ Simulator::Impl::Impl(const SimConfig& c, const Scene& s)
   index_model();
   asleep.assign(slots.size(), false);
   frozen.assign(slots.size(), false);
-  sleeper_bounds.assign(slots.size(), Rect{});
-  sleeper_shapes.assign(slots.size(), Polygon{});
   shapes.assign(slots.size(), Polygon{});
   bounds.assign(slots.size(), Rect{});
   still_steps.assign(slots.size(), 0);

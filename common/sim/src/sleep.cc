@@ -65,8 +65,6 @@ void Simulator::Impl::sleep_all_but(int pressed) {
     const int k = static_cast<int>(i);
     if (frozen[i] || k == pressed) continue;
     set_asleep(k, true);
-    sleeper_bounds[i] = bounds[i];
-    sleeper_shapes[i] = shapes[i];
   }
   wake_touched();
 }
@@ -85,12 +83,8 @@ void Simulator::Impl::wake_touched() {
   // A sleeper near anything awake wakes, and may wake its own neighbours.
   for (size_t next = 0; next < awake_bounds.size(); ++next) {
     for (size_t j = 0; j < slots.size(); ++j) {
-      if (!asleep[j] || frozen[j] || !near_awake(sleeper_bounds[j], sleeper_shapes[j], next)) {
-        continue;
-      }
+      if (!asleep[j] || frozen[j] || !near_awake(bounds[j], shapes[j], next)) continue;
       set_asleep(static_cast<int>(j), false);
-      bounds[j] = sleeper_bounds[j];
-      shapes[j] = sleeper_shapes[j];
       awake_bounds.push_back(bounds[j]);
       awake_shapes.push_back(&shapes[j]);
     }
@@ -124,11 +118,7 @@ void Simulator::Impl::sleep_resting() {
     for (size_t m = 0; m < awake_bounds.size() && !near_motion; ++m) {
       near_motion = near_awake(bounds[i], shapes[i], m);
     }
-    if (!near_motion) {
-      set_asleep(k, true);
-      sleeper_bounds[i] = bounds[i];
-      sleeper_shapes[i] = shapes[i];
-    }
+    if (!near_motion) set_asleep(k, true);
   }
 }
 
