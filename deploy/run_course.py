@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""The course of a distributed run, from its files (Python 3 standard library).
+
+Usage: deploy/run_course.py RUN_DIR [--after-updates N]
+
+- Curriculum, from RUN_DIR/logs/monitor.log: minutes at each mu, the first
+  minute at each mu, and how often mu changed. A resumed run restarts the
+  monitor's clock; the parts are added end to end.
+- Episodes, from RUN_DIR/metrics.jsonl: per object count, how training
+  episodes (not demo-state starts) with more than N updates behind them
+  ended (success, fell, step_limit), in percent.
+"""
+import collections
+import json
+import re
+import sys
+
+LINE = re.compile(r"\[(\d\d):(\d\d):(\d\d)\] episodes \d+ \| updates (\d+).*?\| mu (\d+)")
+
+
+def monitor_course(path):
+    """(seconds since the run's start, mu) for every progress line."""
+    points, base, previous = [], 0, -1
+    for h, m, s, _updates, mu in LINE.findall(open(path, errors="replace").read()):
+        t = int(h) * 3600 + int(m) * 60 + int(s)
+        if t < previous:  # the clock restarted: a resumed part
+            base += previous
+        previous = t
+        points.append((base + t, int(mu)))
+    return points
+
+
+def print_curriculum(points):
+    at, first, changes = collections.defaultdict(float), {}, 0
+    for (t0, mu0), (t1, mu1) in zip(points, points[1:]):
+        at[mu0] += t1 - t0
+        changes += mu0 != mu1
+    for t, mu in points:
+        first.setdefault(mu, t)
+    print(f"run: {points[-1][0] / 60:.1f} min, mu changed {changes} times")
+    for mu in sorted(at):
+        print(f"mu {mu}: {at[mu] / 60:.1f} min in all, first at minute {first[mu] / 60:.1f}")
+
+
+def print_episodes(path, after_updates):
+    ends = collections.defaultdict(collections.Counter)
+    for line in open(path):
+        e = json.loads(line)
+        if e.get("type") != "episode" or e["demo_start"] or e["updates"] <= after_updates:
+            continue
+        ends[e["objects"]][e["end"]] += 1
+    print(f"training episodes after update {after_updates} (no demo-state starts):")
+    for n in sorted(ends):
+        total = sum(ends[n].values())
+        shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(ends[n].items()))
+        print(f"{n} objects: {total} episodes; {shares}")
+
+
+def main(argv):
+    if len(argv) < 2 or argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0 if len(argv) >= 2 else 2
+    run = argv[1]
+    after = int(argv[argv.index("--after-updates") + 1]) if "--after-updates" in argv else 0
+    points = monitor_course(f"{run}/logs/monitor.log")
+    if not points:
+        print(f"run_course: no progress lines in {run}/logs/monitor.log", file=sys.stderr)
+        return 1
+    print_curriculum(points)
+    print_episodes(f"{run}/metrics.jsonl", after)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
