@@ -5,7 +5,8 @@
 # each process logs to RUN_DIR/logs/NAME.log. Ctrl-C (or --duration) stops
 # everything cleanly: the learner writes a final checkpoint and the replay
 # its snapshot. A process that dies is restarted with --resume (it rejoins
-# from the last checkpoint/snapshot; the loss is logged).
+# from the last checkpoint/snapshot; the loss is logged). A fresh run first
+# makes the demonstration file (replay.demo_file) unless it matches already.
 #
 #   deploy/run_local.sh --actors 2 [--resume] [--run-dir DIR] [--domain N]
 #                       [--duration SECONDS] [--no-evaluator] [--no-build]
@@ -41,6 +42,12 @@ common=("${cfg[@]}" --run-dir "$run_dir")
 [ -n "$domain" ] && common+=(--domain "$domain")
 # Eigen and OpenMP: one thread per process (2 cores are shared by all).
 export OMP_NUM_THREADS=1
+
+# A fresh run's demonstration buffer: made beforehand on both cores
+# (replay.demo_file; nothing to do when it already matches the settings).
+if [ -z "$resume" ]; then
+  "$build_dir/tools/record_demos" "${cfg[@]}" --if-missing
+fi
 
 declare -A pid cmd started fast_failures
 start() {  # start NAME COMMAND...

@@ -1,14 +1,14 @@
 # replay: the replay service (train buffer B_t, demo buffer B_d, rate
 # limiter, snapshots). flatslide_replay_service is the plain-C++ core; the
 # `replay` program (src/main.cc) wires it to DDS.
+find_package(Threads REQUIRED)
 add_library(flatslide_replay_service src/replay_service.cc src/demonstrations.cc)
 target_include_directories(flatslide_replay_service PUBLIC include)
 target_link_libraries(flatslide_replay_service PUBLIC flatslide_replay flatslide_protocol
   flatslide_config flatslide_curriculum
-  PRIVATE flatslide_expert flatslide_scenegen flatslide_warnings)
+  PRIVATE flatslide_expert flatslide_scenegen Threads::Threads flatslide_warnings)
 
 if(TARGET flatslide_transport)
-  find_package(Threads REQUIRED)
   add_executable(replay src/main.cc)
   target_link_libraries(replay PRIVATE flatslide_cluster Threads::Threads flatslide_warnings)
   flatslide_help_test(replay)

@@ -54,3 +54,11 @@ if(TARGET flatslide_expert AND TARGET flatslide_trainer)
     flatslide_config flatslide_warnings)
   flatslide_help_test(q_probe)
 endif()
+
+# record_demos: the distributed run's demonstration buffer made beforehand.
+if(TARGET flatslide_cluster)
+  find_package(Threads REQUIRED)
+  add_executable(record_demos record_demos.cc)
+  target_link_libraries(record_demos PRIVATE flatslide_cluster Threads::Threads flatslide_warnings)
+  flatslide_help_test(record_demos)
+endif()

@@ -70,6 +70,7 @@ struct ReplayProcess {
   std::map<uint32_t, transport::Writer<protocol::SampleReply>> replies;  // per learner
   Heartbeat heartbeat;
   std::unique_ptr<DemonstrationThread> demos;  // while demonstrations are being recorded
+  std::vector<Transition> recorded;            // ... and what it recorded, for replay.demo_file
   uint64_t requests_served = 0, last_command = 0;
   uint64_t bad_transitions = 0, bad_requests = 0, bad_commands = 0;  // rejections logged
 
@@ -94,24 +95,72 @@ struct ReplayProcess {
     if (resume) log_line(who, "no snapshot in " + snapshot_dir.string() + ": starting fresh");
     const int n = s.cluster.replay.demo_episodes;
     if (n <= 0) return;
+    if (load_demonstration_file()) return;
     log_line(who, "recording " + std::to_string(n) +
                       " expert demonstrations on a second thread while serving");
     demos = std::make_unique<DemonstrationThread>(std::make_unique<DemonstrationRecorder>(
         s.app, s.train.trainer.curriculum_config, n, s.replay.n_step, s.replay.gamma,
-        s.app.seed ^ 0xD3D0));
+        demo_info().seed));
+  }
+
+  DemonstrationFileInfo demo_info() const { return demonstration_file_info(s); }
+
+  // B_d from replay.demo_file when it matches this run; false (and why in
+  // the log) when there is none to use.
+  bool load_demonstration_file() {
+    const std::string& file = s.cluster.replay.demo_file;
+    if (file.empty()) return false;
+    if (const std::string why = demonstration_file_mismatch(file, demo_info()); !why.empty()) {
+      log_line(who, "not using the demonstration file: " + why);
+      return false;
+    }
+    try {
+      DemonstrationFileInfo found;
+      service.add_demonstrations(read_demonstration_file(file, demo_info(), &found));
+      log_line(who, std::to_string(found.episodes) + " demonstrations (" +
+                        std::to_string(found.successes) + " successful), " +
+                        std::to_string(found.transitions) + " transitions in B_d, from " + file);
+      return true;
+    } catch (const std::exception& e) {
+      log_line(who, std::string("not using the demonstration file: ") + e.what());
+      return false;
+    }
   }
 
   // Moves finished demonstration episodes into B_d.
   void collect_demonstrations() {
     if (!demos) return;
-    service.add_demonstrations(demos->take());
-    if (!demos->done()) return;
-    service.add_demonstrations(demos->take());
+    const bool done = demos->done();  // before take(): nothing arrives after a done
+    add_recorded(demos->take());
+    if (!done) return;
     const DemonstrationSummary sum = demos->summary();
     log_line(who, std::to_string(sum.episodes) + " demonstrations (" +
                       std::to_string(sum.successes) + " successful), " +
                       std::to_string(sum.transitions) + " transitions in B_d");
     demos.reset();
+    save_demonstration_file(sum);
+    recorded.clear();
+    recorded.shrink_to_fit();
+  }
+
+  void add_recorded(std::vector<Transition> batch) {
+    if (!s.cluster.replay.demo_file.empty()) recorded.insert(recorded.end(), batch.begin(), batch.end());
+    service.add_demonstrations(std::move(batch));
+  }
+
+  // Writes B_d to replay.demo_file for the next fresh start (B_d holds
+  // exactly the recorded demonstrations: nothing else enters it).
+  void save_demonstration_file(const DemonstrationSummary& sum) {
+    const std::string& file = s.cluster.replay.demo_file;
+    if (file.empty() || sum.episodes != s.cluster.replay.demo_episodes) return;
+    try {
+      DemonstrationFileInfo info = demo_info();
+      info.successes = sum.successes;
+      write_demonstration_file(file, recorded, info);
+      log_line(who, "demonstrations written to " + file);
+    } catch (const std::exception& e) {
+      log_line(who, std::string("could not write the demonstration file: ") + e.what());
+    }
   }
 
   transport::Writer<protocol::SampleReply>& reply_writer(uint32_t learner) {
@@ -197,7 +246,8 @@ struct ReplayProcess {
 
 constexpr const char* kDescription =
       "The replay service: train buffer B_t and demo buffer B_d (expert\n"
-      "demonstrations recorded at a fresh start), the samples-per-insert rate\n"
+      "demonstrations at a fresh start: replay.demo_file when it matches, else\n"
+      "recorded here and written to it), the samples-per-insert rate\n"
       "limiter, sample replies to the learner. Snapshots to RUN_DIR/replay when the\n"
       "learner checkpoints and on stop; --resume loads it.";
 

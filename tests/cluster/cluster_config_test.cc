@@ -26,6 +26,7 @@ TEST(ClusterConfigTest, TheShippedFileMatchesTheDefaults) {
   EXPECT_EQ(c.actor.publish_every_transitions, d.actor.publish_every_transitions);
   EXPECT_EQ(c.actor.objects, d.actor.objects);
   EXPECT_EQ(c.replay.demo_episodes, d.replay.demo_episodes);
+  EXPECT_EQ(c.replay.demo_file, d.replay.demo_file);
   EXPECT_EQ(c.replay.samples_per_insert, d.replay.samples_per_insert);
   EXPECT_EQ(c.learner.batch_size, d.learner.batch_size);
   EXPECT_EQ(c.learner.publish_every_updates, d.learner.publish_every_updates);

@@ -21,7 +21,7 @@ source "$(dirname "$0")/lib.sh"
 cat >"$dir/cluster.yaml" <<YAML
 run_dir: "$dir/run"
 transport: {domain_id: $domain, topic_prefix: "e2e$id"}
-replay: {demo_episodes: 4, samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
+replay: {demo_episodes: 4, demo_file: "$dir/b_d.replay", samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
 learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 0}
 evaluator: {every_versions: 3, suites: [r3], episodes_per_suite: 2}
 YAML
@@ -55,10 +55,18 @@ received=$(grep -o 'received from actor [0-9]*: [0-9]* transitions' "$dir/replay
 echo "e2e_test: actors published $published transitions, the replay received $received"
 [ "$published" = "$received" ] && [ "$published" -gt 0 ] || fail "published != received"
 grep -q 'lost batches 0, duplicates 0' "$dir/replay.log" || fail "batches were lost or duplicated"
+grep -q "demonstrations written to $dir/b_d.replay" "$dir/replay.log" || fail "the replay did not write replay.demo_file"
 
 stop learner
 at=$(grep -o 'checkpoint at update [0-9]*' "$dir/learner.log" | tail -n 1 | grep -o '[0-9]*$')
 start learner "$build/learner/learner" --resume
 for _ in $(seq 20); do grep -q 'resumed' "$dir/learner.log" && break; sleep 0.5; done
 grep -q "resumed .* at update $at," "$dir/learner.log" || fail "the learner did not resume at update $at"
-echo "e2e_test: learner resumed at update $at; passed"
+echo "e2e_test: learner resumed at update $at"
+
+# A fresh replay takes B_d from the file the first one wrote.
+start replay2 "$build/replay/replay"
+for _ in $(seq 20); do grep -q 'in B_d, from' "$dir/replay2.log" && break; sleep 0.5; done
+grep -q "4 demonstrations (.*), [0-9]* transitions in B_d, from $dir/b_d.replay" "$dir/replay2.log" \
+  || fail "a fresh replay did not load replay.demo_file"
+echo "e2e_test: a fresh replay loaded $(grep -o '[0-9]* transitions in B_d, from' "$dir/replay2.log"); passed"

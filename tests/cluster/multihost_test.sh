@@ -39,7 +39,7 @@ transport:
   peers: ["$net.1", "$net.2"]
   listen_address: "$1"
   shared_memory: false
-replay: {demo_episodes: 4, samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
+replay: {demo_episodes: 4, demo_file: "", samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
 learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 0}
 YAML
 }

@@ -31,6 +31,7 @@ void read_replay(const YamlNode& node, ReplayProcessConfig& c) {
   r.read("pending_limit", pending, 1, 1 << 20);
   c.service.pending_limit = static_cast<std::size_t>(pending);
   r.read("demo_episodes", c.demo_episodes, 0, 100000);
+  r.read("demo_file", c.demo_file);
   r.read("samples_per_insert", c.samples_per_insert, closed(0, 100000));
   r.read("tolerance", c.tolerance, closed(1, 1e9));
   int min_size = static_cast<int>(c.min_size_to_sample);
@@ -128,6 +129,16 @@ ClusterSettings load_cluster_settings(const std::string& app_path, const std::st
                                                        : cluster_path);
   s.replay = cluster_replay_config(s.train.replay, s.cluster);
   return s;
+}
+
+DemonstrationFileInfo demonstration_file_info(const ClusterSettings& s) {
+  DemonstrationFileInfo info;
+  info.episodes = s.cluster.replay.demo_episodes;
+  info.seed = s.app.seed ^ 0xD3D0;
+  info.n_step = s.replay.n_step;
+  info.gamma = s.replay.gamma;
+  info.settings = demonstration_settings(s.app, s.train.trainer.curriculum_config);
+  return info;
 }
 
 }  // namespace flatslide

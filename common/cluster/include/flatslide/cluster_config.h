@@ -9,6 +9,7 @@
 
 #include "flatslide/actor.h"
 #include "flatslide/app_config.h"
+#include "flatslide/demonstrations.h"
 #include "flatslide/evaluator.h"
 #include "flatslide/learner.h"
 #include "flatslide/replay_service.h"
@@ -19,7 +20,11 @@ namespace flatslide {
 
 struct ReplayProcessConfig {
   ReplayServiceConfig service;
-  int demo_episodes = 1000;              // expert demonstrations put into B_d at a fresh start
+  int demo_episodes = 8000;              // expert demonstrations put into B_d at a fresh start
+  // B_d made beforehand (tools/record_demos; demonstrations.h): at a fresh
+  // start it is loaded when it matches this run, else the replay records the
+  // demonstrations itself and writes the file when done. "" = no file.
+  std::string demo_file = "runs/demos/b_d.replay";
   double samples_per_insert = 96;        // train samples per inserted transition (rate limiter)
   double tolerance = 4096;               // samples, the limiter's slack
   int64_t min_size_to_sample = 1000;     // transitions in B_t before the first batch
@@ -62,5 +67,10 @@ struct ClusterSettings {
 };
 ClusterSettings load_cluster_settings(const std::string& app_path, const std::string& train_path,
                                       const std::string& cluster_path);
+
+// What the replay records into B_d at a fresh start (replay.demo_episodes
+// with the recorder seed app.seed ^ 0xD3D0, n-step and discount, world and
+// curriculum): replay.demo_file must match it to be used.
+DemonstrationFileInfo demonstration_file_info(const ClusterSettings& s);
 
 }  // namespace flatslide
