@@ -144,12 +144,14 @@ struct ReplayProcess {
   }
 
   void add_recorded(std::vector<Transition> batch) {
-    if (!s.cluster.replay.demo_file.empty()) recorded.insert(recorded.end(), batch.begin(), batch.end());
+    if (!s.cluster.replay.demo_file.empty()) {
+      recorded.insert(recorded.end(), batch.begin(), batch.end());
+    }
     service.add_demonstrations(std::move(batch));
   }
 
-  // Writes B_d to replay.demo_file for the next fresh start (B_d holds
-  // exactly the recorded demonstrations: nothing else enters it).
+  // Writes the recorded demonstrations to replay.demo_file for the next
+  // fresh start (only a complete recording: a stop during it writes none).
   void save_demonstration_file(const DemonstrationSummary& sum) {
     const std::string& file = s.cluster.replay.demo_file;
     if (file.empty() || sum.episodes != s.cluster.replay.demo_episodes) return;
