@@ -8,7 +8,9 @@ Usage: deploy/run_course.py RUN_DIR [--after-updates N]
   monitor's clock; the parts are added end to end.
 - Episodes, from RUN_DIR/metrics.jsonl: per object count, how training
   episodes (not demo-state starts) with more than N updates behind them
-  ended (success, fell, step_limit), in percent.
+  ended (success, fell, step_limit), in percent; where the episode lines say
+  which were greedy (runs after commit 7f8c752), greedy and exploring
+  episodes apart.
 """
 import collections
 import json
@@ -48,12 +50,14 @@ def print_episodes(path, after_updates):
         e = json.loads(line)
         if e.get("type") != "episode" or e["demo_start"] or e["updates"] <= after_updates:
             continue
-        ends[e["objects"]][e["end"]] += 1
+        kind = {True: "greedy", False: "exploring"}.get(e.get("greedy"), "training")
+        ends[(kind, e["objects"])][e["end"]] += 1
     print(f"training episodes after update {after_updates} (no demo-state starts):")
-    for n in sorted(ends):
-        total = sum(ends[n].values())
-        shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(ends[n].items()))
-        print(f"{n} objects: {total} episodes; {shares}")
+    for kind, n in sorted(ends):
+        counts = ends[(kind, n)]
+        total = sum(counts.values())
+        shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(counts.items()))
+        print(f"{kind}, {n} objects: {total} episodes; {shares}")
 
 
 def main(argv):
