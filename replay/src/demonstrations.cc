@@ -184,16 +184,6 @@ std::string mismatch(const DemonstrationFileInfo& found, const DemonstrationFile
   return "";
 }
 
-BufferOptions file_buffer_options(std::size_t n) {
-  BufferOptions o;
-  o.capacity_transitions = std::max<std::size_t>(1, n);
-  o.capacity_bytes = o.capacity_transitions * max_transition_bytes();
-  o.limiter.samples_per_insert = 0;
-  o.limiter.min_size_to_sample = 1;
-  o.limiter.tolerance = 1;
-  return o;
-}
-
 void rename_into_place(const std::filesystem::path& tmp, const std::filesystem::path& file) {
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
@@ -206,7 +196,7 @@ void write_demonstration_file(const std::filesystem::path& file,
                               const std::vector<Transition>& transitions,
                               const DemonstrationFileInfo& info) {
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  ReplayBuffer buffer(file_buffer_options(transitions.size()));
+  ReplayBuffer buffer(plain_buffer_options(transitions.size()));
   for (const Transition& t : transitions) buffer.insert(t);
   const std::filesystem::path tmp = file.string() + ".tmp", text_tmp = info_path(file).string() + ".tmp";
   {
@@ -247,7 +237,7 @@ std::vector<Transition> read_demonstration_file(const std::filesystem::path& fil
     throw std::runtime_error(info_path(file).string() + ": " + why +
                              " (record it again: build/tools/record_demos)");
   }
-  ReplayBuffer buffer(file_buffer_options(info.transitions));
+  ReplayBuffer buffer(plain_buffer_options(info.transitions));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + file.string());
   try {

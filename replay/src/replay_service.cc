@@ -13,18 +13,6 @@ ReplayConfig checked(const ReplayConfig& c) {
   return c;
 }
 
-// A buffer that holds `n` transitions as they are (no ratio, no minimum),
-// for writing and reading the queue with the buffers' snapshot format.
-BufferOptions queue_options(std::size_t n) {
-  BufferOptions o;
-  o.capacity_transitions = std::max<std::size_t>(1, n);
-  o.capacity_bytes = o.capacity_transitions * max_transition_bytes();
-  o.limiter.samples_per_insert = 0;
-  o.limiter.min_size_to_sample = 1;
-  o.limiter.tolerance = 1;
-  return o;
-}
-
 void write_buffer(const ReplayBuffer& b, const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary);
   b.save(out);
@@ -156,7 +144,7 @@ void ReplayService::save(const std::filesystem::path& dir) const {
   std::filesystem::create_directories(tmp);
   write_buffer(train_, tmp / "train.replay");
   write_buffer(demo_, tmp / "demo.replay");
-  ReplayBuffer queue(queue_options(pending_.size()));
+  ReplayBuffer queue(plain_buffer_options(pending_.size()));
   for (const Transition& t : pending_) queue.insert(t);
   write_buffer(queue, tmp / "pending.replay");
   {
@@ -206,7 +194,7 @@ void ReplayService::load(const std::filesystem::path& dir_in) {
   }
   read_buffer(train_, dir / "train.replay");
   read_buffer(demo_, dir / "demo.replay");
-  ReplayBuffer queue(queue_options(2 * config_.pending_limit));
+  ReplayBuffer queue(plain_buffer_options(2 * config_.pending_limit));
   read_buffer(queue, dir / "pending.replay");
   pending_.clear();
   for (std::size_t i = 0; i < queue.size(); ++i) pending_.push_back(queue.at(i));

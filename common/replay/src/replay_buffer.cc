@@ -1,5 +1,7 @@
 #include "flatslide/replay_buffer.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace flatslide {
@@ -47,6 +49,16 @@ BufferOptions demo_buffer_options(const ReplayConfig& c) {
   o.limiter.samples_per_insert = 0;
   o.limiter.min_size_to_sample = 1;
   o.seed = c.seed + 1;
+  return o;
+}
+
+BufferOptions plain_buffer_options(std::size_t n) {
+  BufferOptions o;
+  o.capacity_transitions = std::max<std::size_t>(1, n);
+  o.capacity_bytes = o.capacity_transitions * max_transition_bytes();
+  o.limiter.samples_per_insert = 0;
+  o.limiter.min_size_to_sample = 1;
+  o.limiter.tolerance = 1;
   return o;
 }
 

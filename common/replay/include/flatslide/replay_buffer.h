@@ -44,6 +44,10 @@ BufferOptions train_buffer_options(const ReplayConfig& config);
 // B_d: the same caps, no ratio (samples_per_insert 0), sampling from the
 // first transition on, seed = config.seed + 1.
 BufferOptions demo_buffer_options(const ReplayConfig& config);
+// A buffer that holds `n` transitions as they are (no ratio, no minimum),
+// for writing and reading plain lists of transitions in the snapshot format
+// (the replay service's queue, demonstration files).
+BufferOptions plain_buffer_options(std::size_t n);
 
 struct BufferStats {
   std::size_t size = 0;      // transitions stored
