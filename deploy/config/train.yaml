@@ -36,8 +36,8 @@ curriculum:                      # Algorithm 1 (common/curriculum/include/flatsl
   demo_eps_1: 0.05               # p_d floor
   demo_eps_2: 0.5                # p_d ceiling
   demo_episodes_limit: 20000     # episodes, M_0: no demo-state starts after these
-  epsilon_start: 0.3             # probability of a random object
-  delta_start: 0.2               # action units, std of the action noise
+  epsilon_start: 0.1             # probability of a random object
+  delta_start: 0.1               # action units, std of the action noise
   xi: 0.999                      # decay of epsilon and delta per episode once mu = max_objects
   epsilon_floor: 0.02            # epsilon never decays below this
   delta_floor: 0.05              # delta never decays below this

@@ -52,8 +52,8 @@ struct CurriculumConfig {
   double demo_eps_1 = 0.05;     // p_d floor
   double demo_eps_2 = 0.5;      // p_d ceiling
   int64_t demo_episodes_limit = 20000;  // M_0: no demo starts after this many episodes
-  double epsilon_start = 0.3;   // probability of a random object
-  double delta_start = 0.2;     // std of the action noise, action units
+  double epsilon_start = 0.1;   // probability of a random object
+  double delta_start = 0.1;     // std of the action noise, action units
   double xi = 0.999;            // decay per episode once mu = max_objects
   double epsilon_floor = 0.02;
   double delta_floor = 0.05;
@@ -74,7 +74,7 @@ struct CurriculumState {
   int mu = 2;                    // current mean object count (an integer in Algorithm 1)
   int paper_targets = 1;         // T of TargetRule::kPaper
   double zeta = 0;               // last window's success rate at mu objects
-  double epsilon = 0.3, delta = 0.2;
+  double epsilon = 0.1, delta = 0.1;
   int64_t episodes = 0;          // episodes reported
   std::vector<int> window_objects;     // this window's episodes so far
   std::vector<bool> window_successes;
