@@ -5,13 +5,18 @@
 // Accuracy: every primitive is replayed from the same start state with a
 // 1 ms timestep, 100 solver iterations and no sleeping (the reference); the
 // object position error after the primitive and the disagreements on which
-// objects fell are reported.
+// objects fell are reported: the largest deviation of any object, the
+// largest of the pressed object alone (the one the policy moves), and the
+// 95th percentile over all objects (the largest is one chaotic chain
+// collision's: objects shoved by shoved objects).
 //
 // Usage: sim_bench --help
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
+#include <vector>
 #include <random>
 #include <string>
 
@@ -37,6 +42,8 @@ struct Figures {
   int primitives = 0;
   int steps = 0;
   double max_dev_mm = 0;
+  double pressed_max_dev_mm = 0;  // of the object the primitive pressed
+  std::vector<double> devs_mm;    // every object's, for the percentile
   double sum_dev_mm = 0;
   int dev_count = 0;
   int fall_mismatches = 0;
@@ -44,6 +51,14 @@ struct Figures {
   int max_contacts = 0;
   double contacts = 0;
 };
+
+// The q-quantile of values (nearest rank; 0 when empty).
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t rank = static_cast<size_t>(std::ceil(q * values.size()));
+  return values[std::clamp<size_t>(rank, 1, values.size()) - 1];
+}
 
 // The same primitive settings, integrated accurately.
 SimConfig reference_config(SimConfig c) {
@@ -55,7 +70,7 @@ SimConfig reference_config(SimConfig c) {
 
 // Compares the default run with the reference from the same start state.
 void compare(const std::vector<ObjectState>& fast, const std::vector<ObjectState>& ref,
-             Figures& f) {
+             int pressed, Figures& f) {
   for (size_t i = 0; i < fast.size(); ++i) {
     if (fast[i].fell != ref[i].fell) ++f.fall_mismatches;
     if (fast[i].fell || ref[i].fell) continue;
@@ -67,6 +82,8 @@ void compare(const std::vector<ObjectState>& fast, const std::vector<ObjectState
                    ref[i].pose.x, ref[i].pose.y, ref[i].pose.yaw, ref[i].z);
     }
     f.max_dev_mm = std::max(f.max_dev_mm, dev);
+    if (static_cast<int>(i) == pressed) f.pressed_max_dev_mm = std::max(f.pressed_max_dev_mm, dev);
+    f.devs_mm.push_back(dev);
     f.sum_dev_mm += dev;
     ++f.dev_count;
   }
@@ -111,7 +128,7 @@ Figures run(int n_objects, const Options& o) {
       if (!o.reference) continue;
       ref.restore(start);
       ref.slide(a);
-      compare(sim.object_states(), ref.object_states(), f);
+      compare(sim.object_states(), ref.object_states(), a.object, f);
     }
   }
   return f;
@@ -179,11 +196,15 @@ int run_bench(int argc, char** argv) {
                 double(f.steps) / f.primitives, f.solver_iterations / f.steps, f.contacts / f.steps, f.max_contacts,
                 rate[c]);
     if (o.reference) {
-      std::printf("; max dev %.2f mm, mean %.3f mm, fall mismatches %d", f.max_dev_mm,
+      std::printf("; max dev %.2f mm (pressed object %.2f mm, 95th percentile %.2f mm), mean "
+                  "%.3f mm, fall mismatches %d",
+                  f.max_dev_mm, f.pressed_max_dev_mm, percentile(f.devs_mm, 0.95),
                   f.sum_dev_mm / std::max(1, f.dev_count), f.fall_mismatches);
     }
     std::printf("\n");
     total.max_dev_mm = std::max(total.max_dev_mm, f.max_dev_mm);
+    total.pressed_max_dev_mm = std::max(total.pressed_max_dev_mm, f.pressed_max_dev_mm);
+    total.devs_mm.insert(total.devs_mm.end(), f.devs_mm.begin(), f.devs_mm.end());
     total.sum_dev_mm += f.sum_dev_mm;
     total.dev_count += f.dev_count;
     total.fall_mismatches += f.fall_mismatches;
@@ -201,11 +222,13 @@ int run_bench(int argc, char** argv) {
   }
   std::printf("{\"primitives_per_cpu_s_n3\": %s, \"primitives_per_cpu_s_n6\": %s, "
               "\"primitives_per_cpu_s_n9\": %s, \"max_dev_mm\": %s, \"mean_dev_mm\": %s, "
-              "\"fall_mismatches\": %s}\n",
+              "\"fall_mismatches\": %s, \"pressed_max_dev_mm\": %s, \"p95_dev_mm\": %s}\n",
               rates[0].c_str(), rates[1].c_str(), rates[2].c_str(),
               figure(o.reference, total.max_dev_mm, "%.3f").c_str(),
               figure(o.reference, total.sum_dev_mm / std::max(1, total.dev_count), "%.4f").c_str(),
-              figure(o.reference, total.fall_mismatches, "%.0f").c_str());
+              figure(o.reference, total.fall_mismatches, "%.0f").c_str(),
+              figure(o.reference, total.pressed_max_dev_mm, "%.3f").c_str(),
+              figure(o.reference, percentile(total.devs_mm, 0.95), "%.3f").c_str());
   return 0;
 }
 }  // namespace
