@@ -11,6 +11,7 @@
 #include "flatslide/agent.h"
 #include "flatslide/app_config.h"
 #include "flatslide/flat_state.h"
+#include "flatslide/observation.h"
 #include "flatslide/pdqn_agent.h"
 #include "flatslide/random.h"
 #include "flatslide/random_policy.h"
@@ -176,6 +177,37 @@ TEST(AlgorithmNameTest, EveryNameParsesBack) {
     EXPECT_EQ(parse_algorithm(algorithm_name(a)), a);
   }
   EXPECT_FALSE(parse_algorithm("dqn").has_value());
+}
+
+// observation.ego_coverage reaches the network input: the same masks hold
+// area fractions instead of 0 / 1, and the object features do not change.
+TEST(ObservationTest, CoverageMasksReachTheColumns) {
+  const AppConfig app;
+  ObservationConfig binary;
+  ObservationConfig coverage;
+  coverage.ego_coverage = true;
+  ObservationBuilder a(binary, app.sim.workspace, app.task);
+  ObservationBuilder b(coverage, app.sim.workspace, app.task);
+  ASSERT_EQ(a.object_dim(), b.object_dim());
+  const Scene s = scene(4, 12);
+  std::vector<float> xa(4 * a.object_dim()), xb(4 * b.object_dim());
+  a.build(s, object_states_of(s), xa.data());
+  b.build(s, object_states_of(s), xb.data());
+  int fractional = 0;
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < a.object_dim(); ++i) {
+      const float va = xa[j * a.object_dim() + i], vb = xb[j * b.object_dim() + i];
+      if (i < kObjectFeatureSize) {
+        ASSERT_EQ(va, vb) << "feature " << i << " of object " << j;
+        continue;
+      }
+      ASSERT_TRUE(va == 0.0f || va == 1.0f);
+      ASSERT_GE(vb, 0.0f);
+      ASSERT_LE(vb, 1.0f);
+      fractional += vb > 0.0f && vb < 1.0f ? 1 : 0;
+    }
+  }
+  EXPECT_GT(fractional, 10);
 }
 
 TEST(FlatStateTest, PaddedSlotsAreZeroAndNeverSlidable) {

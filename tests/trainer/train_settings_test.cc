@@ -30,6 +30,7 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.critic_lr = 1e-4;
   s.replay.n_step = 3;
   s.observation.ego_channels = {true, false, true, false, true};
+  s.observation.ego_coverage = true;
   s.trainer.curriculum = true;
   s.trainer.curriculum_config.targets = TargetRule::kPaper;
   s.trainer.curriculum_config.window = 7;

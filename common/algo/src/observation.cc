@@ -12,6 +12,7 @@ MaskConfig mask_config(const ObservationConfig& c) {
   m.global_height = 1;
   m.ego_size = std::max(1, c.ego_size);
   m.ego_window = c.ego_window;
+  m.ego_coverage = c.ego_coverage;
   return m;
 }
 

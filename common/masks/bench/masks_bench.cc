@@ -86,8 +86,9 @@ void opencv_global(const Scene& scene, const std::vector<ObjectState>& states,
 int run(int argc, char** argv) {
   if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
     std::printf("usage: masks_bench [--png DIR]\n"
-                "Times global masks (64x64), egocentric masks of 9 objects (16/24/32 px),\n"
-                "feature vectors and the task judgement; last line is JSON (microseconds).\n"
+                "Times global masks (64x64), egocentric masks of 9 objects (8/16/24/32 px;\n"
+                "centre-inside pixels, then area coverage), feature vectors and the task\n"
+                "judgement; last line is JSON (microseconds).\n"
                 "--png DIR also writes the bench scene's masks as PNG images.\n");
     return 0;
   }
@@ -110,13 +111,17 @@ int run(int argc, char** argv) {
   cv::Mat cvm[3];
   figures.push_back(
       {"global_opencv_us_64", time_us(20000, [&] { opencv_global(scene, states, ws, 64, cvm); })});
-  for (int px : {16, 24, 32}) {
-    MaskConfig mc;
-    mc.ego_size = px;
-    MaskRenderer r(mc, ws);
-    std::vector<float> ego(9 * r.ego_floats_per_object());
-    figures.push_back({"ego_us_n9_r" + std::to_string(px),
-                       time_us(5000, [&] { r.render_egocentric_all(scene, states, ego.data()); })});
+  for (bool coverage : {false, true}) {
+    for (int px : {8, 16, 24, 32}) {
+      MaskConfig mc;
+      mc.ego_size = px;
+      mc.ego_coverage = coverage;
+      MaskRenderer r(mc, ws);
+      std::vector<float> ego(9 * r.ego_floats_per_object());
+      figures.push_back({std::string(coverage ? "ego_coverage_us_n9_r" : "ego_us_n9_r") +
+                             std::to_string(px),
+                         time_us(5000, [&] { r.render_egocentric_all(scene, states, ego.data()); })});
+    }
   }
   const TaskStatus status = evaluate_task(scene, states, ws, TaskConfig{});
   std::vector<float> feats(9 * kObjectFeatureSize);

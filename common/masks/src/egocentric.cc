@@ -20,7 +20,11 @@ void MaskRenderer::draw_in_window(int j, Vec2 offset, float* plane) const {
     const Vec2 p = turned_[v0 + v] + offset;  // m, from the window centre
     px[v] = {(p.x + half) * scale, (half - p.y) * scale};
   }
-  raster::fill_polygon(px, n, 1.0f, plane, r, r);
+  if (config_.ego_coverage) {
+    raster::cover_polygon(px, n, plane, r, r, cover_rows_);
+  } else {
+    raster::fill_polygon(px, n, 1.0f, plane, r, r);
+  }
 }
 
 void MaskRenderer::render_egocentric(const Scene& scene, const std::vector<ObjectState>& states,
@@ -58,10 +62,22 @@ void MaskRenderer::render_window(const Scene& scene, const std::vector<ObjectSta
   const raster::PixelPoint corners[4] = {map(t.x_min, t.y_min), map(t.x_max, t.y_min),
                                          map(t.x_max, t.y_max), map(t.x_min, t.y_max)};
   float* table = channel(EgoChannel::kTable);
-  raster::fill_polygon(corners, 4, 1.0f, table, r, r);
-  const float* self = channel(EgoChannel::kSelf);
-  const float* others = channel(EgoChannel::kOthers);
+  float* self = channel(EgoChannel::kSelf);
+  float* others = channel(EgoChannel::kOthers);
   float* outside = channel(EgoChannel::kOutside);
+  if (config_.ego_coverage) {
+    raster::cover_polygon(corners, 4, table, r, r, cover_rows_);
+    // Objects do not overlap, but rounding may sum a shared pixel above 1.
+    for (EgoChannel c : {EgoChannel::kOthers, EgoChannel::kTargets}) {
+      float* p = channel(c);
+      for (size_t i = 0; i < plane; ++i) p[i] = std::min(p[i], 1.0f);
+    }
+    for (size_t i = 0; i < plane; ++i) {
+      outside[i] = std::max(0.0f, std::min(1.0f, self[i] + others[i]) - table[i]);
+    }
+    return;
+  }
+  raster::fill_polygon(corners, 4, 1.0f, table, r, r);
   for (size_t i = 0; i < plane; ++i) {
     outside[i] = (self[i] != 0 || others[i] != 0) && table[i] == 0 ? 1.0f : 0.0f;
   }

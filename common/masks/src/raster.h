@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 namespace flatslide::raster {
 
@@ -23,6 +24,13 @@ inline constexpr int kMaxVertices = 64;
 void fill_polygon(const PixelPoint* pts, int n, unsigned char value, unsigned char* image,
                   int width, int height);
 void fill_polygon(const PixelPoint* pts, int n, float value, float* image, int width, int height);
+
+// Adds to every pixel of the row-major width x height image the fraction of
+// its area the polygon covers (exact, 0 to 1; signed-area accumulation per
+// row, the polygon clipped to the image). Either orientation. `scratch` is
+// working memory, resized as needed. Precondition: 3 <= n <= kMaxVertices.
+void cover_polygon(const PixelPoint* pts, int n, float* image, int width, int height,
+                   std::vector<double>& scratch);
 
 // Maps table-frame points (m) of a window to pixel coordinates:
 // u = (x - x_min) * cols_per_m, v = (y_max - y) * rows_per_m, so row 0 is

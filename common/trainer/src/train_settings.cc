@@ -133,6 +133,7 @@ void read_observation(const YamlNode& node, ObservationConfig& o) {
   MapReader r(node);
   r.read("ego_size", o.ego_size, 0, 128);
   r.read("ego_window", o.ego_window, open_closed(0, 2));
+  r.read("ego_coverage", o.ego_coverage);
   if (auto n = r.get("ego_channels")) {
     o.ego_channels.clear();
     for_each_element(*n, [&](const YamlNode& e) { o.ego_channels.push_back(read_bool(e)); });
@@ -236,6 +237,7 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  n_step: " << r.n_step << "\n  gamma: " << d(r.gamma) << "\n";
   o << "observation:\n  ego_size: " << s.observation.ego_size
     << "\n  ego_window: " << d(s.observation.ego_window)
+    << "\n  ego_coverage: " << (s.observation.ego_coverage ? "true" : "false")
     << "\n  ego_channels: " << flags(s.observation.ego_channels) << "\n";
   return o.str();
 }

@@ -17,7 +17,13 @@
 // pixel (r, c) has its centre at
 //   x = x_min + (c + 0.5) * pixel_width,  y = y_max - (r + 0.5) * pixel_height.
 //
-// Values: 0 or 1, as CV_8U in GlobalMasks and as float elsewhere.
+// Values: 0 or 1, as CV_8U in GlobalMasks and as float elsewhere; with
+// MaskConfig::ego_coverage the egocentric windows hold instead the fraction
+// of each pixel's area a channel covers (exact, 0 to 1), so an edge's
+// position shows to a fraction of a pixel (8 px over 0.30 m are 3.75 cm
+// each). Their kOutside plane is then max(0, self + others - table), the
+// part of a pixel's objects that cannot lie on the table's part of it (a
+// lower bound of the off-table area).
 // Objects whose state says `fell` are drawn in no mask.
 #pragma once
 
@@ -38,6 +44,7 @@ struct MaskConfig {
   int global_height = 64;    // px, rows across camera_region's y extent
   int ego_size = 24;         // px, R: egocentric masks are R x R
   double ego_window = 0.30;  // m, side of the square egocentric window
+  bool ego_coverage = false; // egocentric pixels hold covered area fractions, not 0 / 1
 };
 
 // Empty when valid, else a sentence naming the bad field. Valid: sizes 1 to
@@ -125,6 +132,7 @@ class MaskRenderer {
   std::vector<int> first_vertex_;         // per object + 1, into body_/turned_
   std::vector<Vec2> body_;                // footprints, body frame
   std::vector<Vec2> turned_;              // footprints turned by yaw (table axes)
+  mutable std::vector<double> cover_rows_;  // raster::cover_polygon's row sums
 };
 
 // Writes PNG pictures (0/255) of the global masks and of object k's
