@@ -1,7 +1,5 @@
 // Egocentric windows with MaskConfig::ego_coverage: every pixel holds the
-// fraction of its area a channel covers. Window 0.30 m at 30 px: 1 cm a
-// pixel; for a window centred at (cx, cy), column c spans
-// x in [cx - 0.15 + 0.01 c, ...] and row r spans y down from cy + 0.15.
+// fraction of its area a channel covers. Window layout: ego_window.h.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -9,46 +7,20 @@
 
 #include <gtest/gtest.h>
 
+#include "ego_window.h"
 #include "flatslide/geometry.h"
 #include "flatslide/masks.h"
 
 namespace flatslide {
 namespace {
 
-constexpr int kR = 30;
-constexpr int kPlane = kR * kR;
-constexpr double kPixelArea = 1e-4;  // m^2, one 1 cm pixel
+using namespace ego_test;
 
-MaskConfig coverage_window(int size = kR) {
-  MaskConfig c;
-  c.ego_size = size;
-  c.ego_window = 0.30;
-  c.ego_coverage = true;
-  return c;
-}
-
-ObjectSpec square(double side) {
-  ObjectSpec o;
-  o.shape = {ShapeKind::kRectangle, side, side, 0.015};
-  return o;
-}
-
-ObjectState at(double x, double y, double yaw = 0) {
-  ObjectState s;
-  s.pose = {x, y, yaw};
-  return s;
-}
+MaskConfig coverage_window(int size = kR) { return centimetre_window(true, size); }
 
 std::vector<float> window(const Scene& scene, const std::vector<ObjectState>& states, int k,
                           const MaskConfig& config = coverage_window()) {
-  MaskRenderer renderer(config, WorkspaceConfig{});
-  std::vector<float> out(renderer.ego_floats_per_object(), -1.0f);
-  renderer.render_egocentric(scene, states, k, out.data());
-  return out;
-}
-
-const float* channel(const std::vector<float>& w, EgoChannel c, int r = kR) {
-  return w.data() + static_cast<int>(c) * r * r;
+  return ego_test::window(scene, states, k, config);
 }
 
 double plane_sum(const float* p, int r = kR) { return std::accumulate(p, p + r * r, 0.0); }

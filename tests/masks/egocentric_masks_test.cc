@@ -6,45 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include "ego_window.h"
 #include "flatslide/masks.h"
 
 namespace flatslide {
 namespace {
 
-constexpr int kR = 30;
-constexpr int kPlane = kR * kR;
-
-MaskConfig centimetre_window() {
-  MaskConfig c;
-  c.ego_size = kR;
-  c.ego_window = 0.30;
-  return c;
-}
-
-ObjectSpec square(double side, bool target) {
-  ObjectSpec o;
-  o.shape = {ShapeKind::kRectangle, side, side, 0.015};
-  o.target = target;
-  return o;
-}
-
-ObjectState at(double x, double y, double yaw = 0) {
-  ObjectState s;
-  s.pose = {x, y, yaw};
-  return s;
-}
-
-std::vector<float> window(const Scene& scene, const std::vector<ObjectState>& states, int k,
-                          const MaskConfig& config = centimetre_window()) {
-  MaskRenderer renderer(config, WorkspaceConfig{});
-  std::vector<float> out(renderer.ego_floats_per_object(), -1.0f);
-  renderer.render_egocentric(scene, states, k, out.data());
-  return out;
-}
-
-const float* channel(const std::vector<float>& w, EgoChannel c, int r = kR) {
-  return w.data() + static_cast<int>(c) * r * r;
-}
+using namespace ego_test;
 
 // Whether the plane is 1 exactly on rows [r0, r1] x cols [c0, c1], else 0.
 ::testing::AssertionResult is_block(const float* p, int r0, int r1, int c0, int c1) {
