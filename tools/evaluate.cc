@@ -27,6 +27,7 @@ struct Args {
   bool layer_norm = OursConfig{}.actor.layer_norm;  // the default agent's
   std::string algo = "ours";
   std::string train_config;  // the run's train.yaml: agent and observation settings
+  bool agent_flags = false;  // --algo, --layer-norm or --max-objects given
   int max_objects = BaselineConfig{}.max_objects;
 };
 
@@ -39,8 +40,8 @@ void print_help() {
       "Greedy episodes of a trained agent (the agent/ folder of a trainer checkpoint;\n"
       "--layer-norm, --algo (ours|pdqn|mpdqn|qtd3|arbitrary_td3) and --max-objects as\n"
       "it was trained (defaults: the default agent's, --layer-norm 1), or all of them\n"
-      "from the run's --train-config) on the suite\n"
-      "files deploy/suites/<name>.yaml,\n"
+      "from --train-config, or, when none of these is given, from RUN/train.yaml\n"
+      "when the run wrote one) on the suite files deploy/suites/<name>.yaml,\n"
       "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
       "a last JSON line with success_<suite> (percent) and actions_<suite>.");
 }
@@ -67,9 +68,9 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     else if (k == "--checkpoint") a.checkpoint = v;
     else if (k == "--suites") a.suites = v;
     else if (k == "--episodes") a.episodes = std::stoi(v);
-    else if (k == "--layer-norm") a.layer_norm = v == "1";
-    else if (k == "--algo") a.algo = v;
-    else if (k == "--max-objects") a.max_objects = std::stoi(v);
+    else if (k == "--layer-norm") a.layer_norm = v == "1", a.agent_flags = true;
+    else if (k == "--algo") a.algo = v, a.agent_flags = true;
+    else if (k == "--max-objects") a.max_objects = std::stoi(v), a.agent_flags = true;
     else if (k == "--train-config") a.train_config = v;
     else {
       std::fprintf(stderr, "evaluate: unknown option %s (see --help)\n", k.c_str());
@@ -83,15 +84,21 @@ int run(const Args& a) {
   const AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
   AgentConfig ac;
   ObservationConfig oc;
-  if (!a.train_config.empty()) {
-    const TrainSettings s = load_train_settings(a.train_config);
+  // The run's settings unless the agent is described by flags instead.
+  const std::string path =
+      a.checkpoint.empty() || (a.agent_flags && a.train_config.empty())
+          ? ""
+          : checkpoint_train_settings_path(a.checkpoint, a.train_config);
+  if (!path.empty()) {
+    std::fprintf(stderr, "evaluate: agent settings from %s\n", path.c_str());
+    const TrainSettings s = load_train_settings(path);
     ac = s.agent_config();
     oc = s.observation;
   }
   const auto algo = parse_algorithm(a.algo);
   if (!algo) throw std::invalid_argument("--algo " + a.algo + ": expected one of " +
                                          kAlgorithmNames);
-  if (a.train_config.empty()) {
+  if (path.empty()) {
     ac.algorithm = *algo;
     ac.ours.actor.layer_norm = ac.ours.critic.layer_norm = a.layer_norm;
     ac.baseline.max_objects = a.max_objects;

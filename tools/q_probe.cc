@@ -41,7 +41,7 @@ void print_help() {
       "of it (nan: not slidable), T marking targets; the object the greedy agent\n"
       "slides; and the scripted expert's first action with Q1 of it. The agent is\n"
       "the paper's method (agent.algorithm ours) with the settings of\n"
-      "--train-config.");
+      "--train-config, else of RUN/train.yaml, else the defaults.");
 }
 
 bool parse(int argc, char** argv, Options& o, bool& help) {
@@ -119,7 +119,10 @@ void probe(OursLearner& learner, SlideEnv& env, const Scene& scene, int index) {
 
 int run(const Options& o) {
   const AppConfig app = load_app_config(o.config.empty() ? default_app_config_path() : o.config);
-  const TrainSettings s = o.train_config.empty() ? TrainSettings{} : load_train_settings(o.train_config);
+  const std::string path = checkpoint_train_settings_path(o.checkpoint, o.train_config);
+  std::fprintf(stderr, "q_probe: agent settings from %s\n",
+               path.empty() ? "the defaults" : path.c_str());
+  const TrainSettings s = path.empty() ? TrainSettings{} : load_train_settings(path);
   OursLearner learner(s.agent_config().ours, s.observation, app.sim.workspace, app.task,
                       app.sim.primitive);
   learner.load(std::filesystem::path(o.checkpoint) / "agent");

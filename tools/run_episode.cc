@@ -54,8 +54,8 @@ void print_help() {
       "                    of the first target, at the start\n"
       "  episode.txt       one line per action\n"
       "--checkpoint: the greedy agent of a checkpoint (RUN/checkpoint/agent, as\n"
-      "evaluate) instead of --policy; --train-config gives its settings when it is\n"
-      "not the default agent. Default scene: deploy/suites/c6.yaml, index 0.\n"
+      "evaluate) instead of --policy, with the settings of --train-config, else of\n"
+      "RUN/train.yaml, else the defaults. Default scene: deploy/suites/c6.yaml, index 0.\n"
       "Default config: deploy/config/default.yaml. Exit 0 on success, 3 on failure.");
 }
 
@@ -144,8 +144,10 @@ class GreedyAgent : public Policy {
 
 std::unique_ptr<Policy> make_policy(const Options& o, const AppConfig& app) {
   if (!o.checkpoint.empty()) {
-    const TrainSettings s = o.train_config.empty() ? TrainSettings{}
-                                                   : load_train_settings(o.train_config);
+    const std::string path = checkpoint_train_settings_path(o.checkpoint, o.train_config);
+    std::fprintf(stderr, "run_episode: agent settings from %s\n",
+                 path.empty() ? "the defaults" : path.c_str());
+    const TrainSettings s = path.empty() ? TrainSettings{} : load_train_settings(path);
     auto agent = make_agent(s.agent_config(), s.observation, app.sim.workspace, app.task,
                             app.sim.primitive);
     agent->load(std::filesystem::path(o.checkpoint) / "agent");

@@ -3,6 +3,7 @@
 // See --help.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "flatslide/cluster_config.h"
@@ -56,6 +57,21 @@ struct LearnerProcess {
   }
   LearnerModel model() const {
     return {s.train.agent, s.train.observation, s.train.trainer.curriculum_config};
+  }
+
+  // RUN/train.yaml and RUN/config.yaml: the settings the weights are trained
+  // with, beside the checkpoint (as tools/train writes them), so that
+  // evaluate, run_episode and q_probe read the run's observation and agent
+  // settings even after the defaults change. Rewritten at every start.
+  void write_settings() const {
+    std::filesystem::create_directories(run_dir);
+    const std::pair<const char*, std::string> files[] = {
+        {"train.yaml", dump_train_settings(s.train)}, {"config.yaml", dump_app_config(s.app)}};
+    for (const auto& [name, text] : files) {
+      std::ofstream out(run_dir / name);
+      out << text;
+      if (!out) log_line(who, "could not write " + (run_dir / name).string());
+    }
   }
 
   void checkpoint(const std::string& why) {
@@ -149,6 +165,7 @@ struct LearnerProcess {
     } else if (resume) {
       log_line(who, "no checkpoint in " + checkpoint_dir.string() + ": starting fresh");
     }
+    write_settings();
     updates_at_start = core.counters().updates;
     log_line(who, "learning (incarnation " + std::to_string(incarnation) + ")");
     while (!stop_requested() && !core.done()) {

@@ -8,7 +8,8 @@
 #    received from it, with no batch lost or duplicated;
 #  - weights of another architecture from a foreign publisher are refused
 #    (logged) and training goes on;
-#  - a resumed learner continues from its checkpoint's update count.
+#  - a resumed learner continues from its checkpoint's update count;
+#  - evaluate scores the checkpoint with the train.yaml the learner wrote.
 #   tests/cluster/e2e_test.sh BUILD_DIR
 set -uo pipefail
 build=${1:?usage: e2e_test.sh BUILD_DIR}
@@ -63,6 +64,12 @@ start learner "$build/learner/learner" --resume
 for _ in $(seq 20); do grep -q 'resumed' "$dir/learner.log" && break; sleep 0.5; done
 grep -q "resumed .* at update $at," "$dir/learner.log" || fail "the learner did not resume at update $at"
 echo "e2e_test: learner resumed at update $at"
+
+# The learner wrote its settings beside the checkpoint; evaluate reads them.
+"$build/tools/evaluate" --checkpoint "$dir/run/checkpoint" --suites r3 --episodes 1 \
+  >"$dir/evaluate.out" 2>"$dir/evaluate.err" || fail "evaluate could not score the checkpoint"
+grep -q "agent settings from $dir/run/train.yaml" "$dir/evaluate.err" \
+  || fail "evaluate did not read the run's train.yaml"
 
 # A fresh replay takes B_d from the file the first one wrote.
 start replay2 "$build/replay/replay"

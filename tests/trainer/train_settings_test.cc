@@ -1,3 +1,9 @@
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "flatslide/train_settings.h"
@@ -75,6 +81,21 @@ TEST(TrainSettingsTest, InconsistentCurriculumIsNamed) {
   const std::string e = error_of("curriculum:\n  beta_low: 0.9\n");
   EXPECT_NE(e.find("t.yaml:1: curriculum: need 0 <= beta_low <= beta_high"), std::string::npos)
       << e;
+}
+
+TEST(TrainSettingsTest, CheckpointSettingsAreTheExplicitFileElseTheRunsElseNone) {
+  const std::filesystem::path run =
+      std::filesystem::temp_directory_path() / ("flatslide_ckpt_settings_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(run);
+  std::filesystem::create_directories(run / "checkpoint");
+  const std::string checkpoint = (run / "checkpoint").string();
+  EXPECT_EQ(checkpoint_train_settings_path(checkpoint, ""), "");  // nothing beside it: defaults
+  std::ofstream(run / "train.yaml") << dump_train_settings(TrainSettings{});
+  const std::string beside = (run / "train.yaml").string();
+  EXPECT_EQ(checkpoint_train_settings_path(checkpoint, ""), beside);
+  EXPECT_EQ(checkpoint_train_settings_path(checkpoint + "/", ""), beside);
+  EXPECT_EQ(checkpoint_train_settings_path(checkpoint, "other.yaml"), "other.yaml");
+  std::filesystem::remove_all(run);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "flatslide/train_settings.h"
 
+#include <filesystem>
 #include <sstream>
 
 #include "flatslide/app_config.h"
@@ -183,6 +184,15 @@ TrainSettings parse_train_settings(const std::string& yaml_text, const std::stri
 
 TrainSettings load_train_settings(const std::string& path) {
   return parse_train_settings(read_text_file(path), path);
+}
+
+std::string checkpoint_train_settings_path(const std::string& checkpoint_dir,
+                                           const std::string& explicit_path) {
+  if (!explicit_path.empty()) return explicit_path;
+  std::filesystem::path dir(checkpoint_dir);
+  if (!dir.has_filename()) dir = dir.parent_path();  // "RUN/checkpoint/"
+  const std::filesystem::path beside = dir.parent_path() / "train.yaml";
+  return std::filesystem::exists(beside) ? beside.string() : "";
 }
 
 std::string dump_train_settings(const TrainSettings& s) {

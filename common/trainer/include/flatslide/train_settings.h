@@ -31,4 +31,11 @@ TrainSettings parse_train_settings(const std::string& yaml_text, const std::stri
 // Every key, as YAML that parse_train_settings reads back to the same values.
 std::string dump_train_settings(const TrainSettings& settings);
 
+// The settings file of an agent checkpoint (RUN/checkpoint): `explicit_path`
+// when not empty; else RUN/train.yaml when it exists (the trainer and the
+// learner write it beside their checkpoint; runs from before 2026-12-14 have
+// none); else "" (the defaults).
+std::string checkpoint_train_settings_path(const std::string& checkpoint_dir,
+                                           const std::string& explicit_path);
+
 }  // namespace flatslide
