@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The course of a distributed run, from its files (Python 3 standard library).
 
-Usage: deploy/run_course.py RUN_DIR [--after-updates N]
+Usage: deploy/run_course.py RUN_DIR [--after-updates N] [--last-versions V]
 
 - Curriculum, from RUN_DIR/logs/monitor.log: minutes at each mu, the first
   minute at each mu, and how often mu changed. A resumed run restarts the
@@ -11,6 +11,9 @@ Usage: deploy/run_course.py RUN_DIR [--after-updates N]
   ended (success, fell, step_limit), in percent; where the episode lines say
   which were greedy (runs after commit 7f8c752), greedy and exploring
   episodes apart.
+- Evaluations, from RUN_DIR/evals.jsonl: per suite, the mean success over
+  the evaluator's evaluations of weight versions within V of the last
+  (default 1500), a steadier figure of the run's end than one snapshot.
 """
 import collections
 import json
@@ -60,6 +63,28 @@ def print_episodes(path, after_updates):
         print(f"{kind}, {n} objects: {total} episodes; {shares}")
 
 
+def print_evaluations(path, last_versions):
+    try:
+        rows = [json.loads(line) for line in open(path) if line.strip()]
+    except OSError as e:
+        print(f"run_course: {e}", file=sys.stderr)
+        return
+    rows = [r for r in rows if r.get("type") == "eval"]
+    if not rows:
+        return
+    newest = max(r["weights_version"] for r in rows)
+    by_suite = collections.defaultdict(list)
+    for r in rows:
+        if r["weights_version"] >= newest - last_versions:
+            by_suite[r["suite"]].append(r)
+    print(f"evaluations of weight versions {newest - last_versions}-{newest}:")
+    for suite, evals in sorted(by_suite.items()):
+        episodes = sum(r["episodes"] for r in evals)
+        wins = sum(r["success_rate"] * r["episodes"] for r in evals)
+        print(f"{suite}: {len(evals)} evaluations, {episodes} episodes, "
+              f"success {100 * wins / episodes:.1f}%")
+
+
 def main(argv):
     if len(argv) < 2 or argv[1] in ("-h", "--help"):
         print(__doc__.strip())
@@ -72,6 +97,8 @@ def main(argv):
         return 1
     print_curriculum(points)
     print_episodes(f"{run}/metrics.jsonl", after)
+    last = int(argv[argv.index("--last-versions") + 1]) if "--last-versions" in argv else 1500
+    print_evaluations(f"{run}/evals.jsonl", last)
     return 0
 
 
