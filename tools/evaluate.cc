@@ -68,14 +68,15 @@ bool parse(int argc, char** argv, Args& a, bool& help) {
     else if (k == "--checkpoint") a.checkpoint = v;
     else if (k == "--suites") a.suites = v;
     else if (k == "--episodes") a.episodes = std::stoi(v);
-    else if (k == "--layer-norm") a.layer_norm = v == "1", a.agent_flags = true;
-    else if (k == "--algo") a.algo = v, a.agent_flags = true;
-    else if (k == "--max-objects") a.max_objects = std::stoi(v), a.agent_flags = true;
+    else if (k == "--layer-norm") a.layer_norm = v == "1";
+    else if (k == "--algo") a.algo = v;
+    else if (k == "--max-objects") a.max_objects = std::stoi(v);
     else if (k == "--train-config") a.train_config = v;
     else {
       std::fprintf(stderr, "evaluate: unknown option %s (see --help)\n", k.c_str());
       return false;
     }
+    if (k == "--layer-norm" || k == "--algo" || k == "--max-objects") a.agent_flags = true;
   }
   return true;
 }

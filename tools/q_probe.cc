@@ -119,10 +119,8 @@ void probe(OursLearner& learner, SlideEnv& env, const Scene& scene, int index) {
 
 int run(const Options& o) {
   const AppConfig app = load_app_config(o.config.empty() ? default_app_config_path() : o.config);
-  const std::string path = checkpoint_train_settings_path(o.checkpoint, o.train_config);
-  std::fprintf(stderr, "q_probe: agent settings from %s\n",
-               path.empty() ? "the defaults" : path.c_str());
-  const TrainSettings s = path.empty() ? TrainSettings{} : load_train_settings(path);
+  const TrainSettings s =
+      load_checkpoint_train_settings(o.checkpoint, o.train_config, "q_probe");
   OursLearner learner(s.agent_config().ours, s.observation, app.sim.workspace, app.task,
                       app.sim.primitive);
   learner.load(std::filesystem::path(o.checkpoint) / "agent");

@@ -144,10 +144,8 @@ class GreedyAgent : public Policy {
 
 std::unique_ptr<Policy> make_policy(const Options& o, const AppConfig& app) {
   if (!o.checkpoint.empty()) {
-    const std::string path = checkpoint_train_settings_path(o.checkpoint, o.train_config);
-    std::fprintf(stderr, "run_episode: agent settings from %s\n",
-                 path.empty() ? "the defaults" : path.c_str());
-    const TrainSettings s = path.empty() ? TrainSettings{} : load_train_settings(path);
+    const TrainSettings s =
+        load_checkpoint_train_settings(o.checkpoint, o.train_config, "run_episode");
     auto agent = make_agent(s.agent_config(), s.observation, app.sim.workspace, app.task,
                             app.sim.primitive);
     agent->load(std::filesystem::path(o.checkpoint) / "agent");

@@ -1,7 +1,6 @@
 #include "flatslide/replay_buffer.h"
 
 #include <algorithm>
-
 #include <cmath>
 
 namespace flatslide {

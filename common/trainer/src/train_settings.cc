@@ -1,5 +1,6 @@
 #include "flatslide/train_settings.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -193,6 +194,14 @@ std::string checkpoint_train_settings_path(const std::string& checkpoint_dir,
   if (!dir.has_filename()) dir = dir.parent_path();  // "RUN/checkpoint/"
   const std::filesystem::path beside = dir.parent_path() / "train.yaml";
   return std::filesystem::exists(beside) ? beside.string() : "";
+}
+
+TrainSettings load_checkpoint_train_settings(const std::string& checkpoint_dir,
+                                             const std::string& explicit_path, const char* tool) {
+  const std::string path = checkpoint_train_settings_path(checkpoint_dir, explicit_path);
+  std::fprintf(stderr, "%s: agent settings from %s\n", tool,
+               path.empty() ? "the defaults" : path.c_str());
+  return path.empty() ? TrainSettings{} : load_train_settings(path);
 }
 
 std::string dump_train_settings(const TrainSettings& s) {

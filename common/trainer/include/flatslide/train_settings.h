@@ -37,5 +37,9 @@ std::string dump_train_settings(const TrainSettings& settings);
 // none); else "" (the defaults).
 std::string checkpoint_train_settings_path(const std::string& checkpoint_dir,
                                            const std::string& explicit_path);
+// The settings of that file (the defaults when there is none); one line on
+// stderr, "TOOL: agent settings from SOURCE", says which.
+TrainSettings load_checkpoint_train_settings(const std::string& checkpoint_dir,
+                                             const std::string& explicit_path, const char* tool);
 
 }  // namespace flatslide
