@@ -73,5 +73,5 @@ replay:                          # train buffer B_t and demo buffer B_d
 observation:                     # what the networks see of an object
   ego_size: 8                    # px, egocentric masks are ego_size x ego_size (0 = none)
   ego_window: 0.3                # m, side of the egocentric window
-  ego_coverage: false            # bool, pixels hold the fraction of their area covered (exact) instead of 0 / 1 (centre inside)
+  ego_coverage: true             # bool, pixels hold the fraction of their area covered (exact) instead of 0 / 1 (centre inside); true since runs/full5
   ego_channels: [true, true, false, true, false]  # self, others, targets, table, outside

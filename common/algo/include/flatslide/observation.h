@@ -19,7 +19,7 @@ namespace flatslide {
 struct ObservationConfig {
   int ego_size = 8;            // px, R of the R x R egocentric masks (0: none)
   double ego_window = 0.30;    // m, side of the egocentric window
-  bool ego_coverage = false;   // pixels hold covered area fractions (masks.h), not 0 / 1
+  bool ego_coverage = true;    // pixels hold covered area fractions (masks.h), not 0 / 1
   // Egocentric channels used, in EgoChannel order: self, others, targets,
   // table, outside.
   std::vector<bool> ego_channels = {true, true, false, true, false};

@@ -25,7 +25,7 @@ struct ReplayProcessConfig {
   // start it is loaded when it matches this run, else the replay records the
   // demonstrations itself and writes the file when done. "" = no file.
   std::string demo_file = "runs/demos/b_d.replay";
-  double samples_per_insert = 96;        // train samples per inserted transition (rate limiter)
+  double samples_per_insert = 192;       // train samples per inserted transition (rate limiter)
   double tolerance = 4096;               // samples, the limiter's slack
   int64_t min_size_to_sample = 1000;     // transitions in B_t before the first batch
 };
