@@ -59,14 +59,17 @@ struct LearnerProcess {
     return {s.train.agent, s.train.observation, s.train.trainer.curriculum_config};
   }
 
-  // RUN/train.yaml and RUN/config.yaml: the settings the weights are trained
-  // with, beside the checkpoint (as tools/train writes them), so that
-  // evaluate, run_episode and q_probe read the run's observation and agent
-  // settings even after the defaults change. Rewritten at every start.
+  // RUN/train.yaml, RUN/config.yaml and RUN/cluster.yaml: the settings the
+  // weights are trained with, beside the checkpoint (as tools/train writes
+  // the first two), so that evaluate, run_episode and q_probe read the run's
+  // observation and agent settings even after the defaults change, and the
+  // run's rate limiter, curriculum switches and command-line overrides stay
+  // on record. Rewritten at every start.
   void write_settings() const {
     std::filesystem::create_directories(run_dir);
     const std::pair<const char*, std::string> files[] = {
-        {"train.yaml", dump_train_settings(s.train)}, {"config.yaml", dump_app_config(s.app)}};
+        {"train.yaml", dump_train_settings(s.train)}, {"config.yaml", dump_app_config(s.app)},
+        {"cluster.yaml", dump_cluster_config(s.cluster)}};
     for (const auto& [name, text] : files) {
       std::ofstream out(run_dir / name);
       out << text;

@@ -9,7 +9,8 @@
 #  - weights of another architecture from a foreign publisher are refused
 #    (logged) and training goes on;
 #  - a resumed learner continues from its checkpoint's update count;
-#  - evaluate scores the checkpoint with the train.yaml the learner wrote.
+#  - evaluate scores the checkpoint with the train.yaml the learner wrote;
+#    the learner also wrote the cluster settings it ran with.
 #   tests/cluster/e2e_test.sh BUILD_DIR
 set -uo pipefail
 build=${1:?usage: e2e_test.sh BUILD_DIR}
@@ -70,6 +71,8 @@ echo "e2e_test: learner resumed at update $at"
   >"$dir/evaluate.out" 2>"$dir/evaluate.err" || fail "evaluate could not score the checkpoint"
 grep -q "agent settings from $dir/run/train.yaml" "$dir/evaluate.err" \
   || fail "evaluate did not read the run's train.yaml"
+grep -q "^  domain_id: $domain\$" "$dir/run/cluster.yaml" \
+  || fail "the learner did not write the run's cluster settings to run/cluster.yaml"
 
 # A fresh replay takes B_d from the file the first one wrote.
 start replay2 "$build/replay/replay"

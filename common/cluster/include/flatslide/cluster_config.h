@@ -53,6 +53,9 @@ std::string default_cluster_config_path();  // repository_root() + the path abov
 // actor.demo_starts and learner.curriculum.
 ClusterConfig load_cluster_config(const std::string& path);
 ClusterConfig parse_cluster_config(const std::string& yaml_text, const std::string& name);
+// Every field as cluster.yaml text that parses back to `config` (the
+// learner writes it beside a run's checkpoint as RUN/cluster.yaml).
+std::string dump_cluster_config(const ClusterConfig& config);
 
 // The replay config the processes use: train.yaml's, with the limiter of
 // `cluster` (the in-process trainer paces updates itself instead).
