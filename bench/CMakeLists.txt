@@ -22,7 +22,8 @@ if(TARGET flatslide_trainer)
 endif()
 
 if(TARGET flatslide_transport)
-  add_executable(transport_bench transport_bench.cc transport_bench_proc.cc)
+  add_executable(transport_bench transport_bench.cc transport_bench_core.cc
+    transport_bench_topics.cc transport_bench_proc.cc)
   target_link_libraries(transport_bench PRIVATE flatslide_transport flatslide_actor
     flatslide_replay_service flatslide_weights flatslide_config flatslide_warnings)
   flatslide_help_test(transport_bench)
