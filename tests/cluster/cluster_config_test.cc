@@ -17,23 +17,6 @@ std::string error_of(const std::string& yaml) {
   return "";
 }
 
-TEST(ClusterConfigTest, TheShippedFileMatchesTheDefaults) {
-  const ClusterConfig c = load_cluster_config(default_cluster_config_path());
-  const ClusterConfig d;
-  EXPECT_EQ(c.run_dir, d.run_dir);
-  EXPECT_EQ(c.algorithm1, d.algorithm1);
-  EXPECT_EQ(c.transport.discovery, d.transport.discovery);
-  EXPECT_EQ(c.actor.publish_every_transitions, d.actor.publish_every_transitions);
-  EXPECT_EQ(c.actor.objects, d.actor.objects);
-  EXPECT_EQ(c.replay.demo_episodes, d.replay.demo_episodes);
-  EXPECT_EQ(c.replay.demo_file, d.replay.demo_file);
-  EXPECT_EQ(c.replay.samples_per_insert, d.replay.samples_per_insert);
-  EXPECT_EQ(c.learner.batch_size, d.learner.batch_size);
-  EXPECT_EQ(c.learner.publish_every_updates, d.learner.publish_every_updates);
-  EXPECT_EQ(c.evaluator.suites, d.evaluator.suites);
-  EXPECT_EQ(c.evaluator.episodes_per_suite, d.evaluator.episodes_per_suite);
-}
-
 // Every field off its default, so a field the dump leaves out parses back
 // as the default and fails the comparison below.
 ClusterConfig perturbed() {
@@ -102,6 +85,7 @@ TEST(ClusterConfigTest, DumpParsesBackToEveryField) {
   EXPECT_EQ(dump_cluster_config(b), dump_cluster_config(a));
 }
 
+// Every value of deploy/config/cluster.yaml equals the struct's default.
 TEST(ClusterConfigTest, TheShippedFileDumpsAsTheDefaults) {
   EXPECT_EQ(dump_cluster_config(load_cluster_config(default_cluster_config_path())),
             dump_cluster_config(ClusterConfig{}));
