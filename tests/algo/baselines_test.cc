@@ -184,6 +184,7 @@ TEST(AlgorithmNameTest, EveryNameParsesBack) {
 TEST(ObservationTest, CoverageMasksReachTheColumns) {
   const AppConfig app;
   ObservationConfig binary;
+  binary.ego_coverage = false;  // centre inside: 0 / 1 (the default is coverage)
   ObservationConfig coverage;
   coverage.ego_coverage = true;
   ObservationBuilder a(binary, app.sim.workspace, app.task);

@@ -51,10 +51,12 @@ TEST(InProcessTrainerTest, AShortRunTrainsAndWritesEveryKindOfMetric) {
   EXPECT_EQ(r.episodes, 2);
   EXPECT_GE(r.success_rate, 0.0);
   EXPECT_LE(r.success_rate, 1.0);
-  // One update per env step from the 50th transition on; the run finishes
-  // its last episode (at most 14 steps past the budget).
+  // One update per env step once the 50 warm-up transitions are stored
+  // (150 when the last episode ends at step 200 exactly, as it does with
+  // coverage masks); the run finishes its last episode (at most 14 steps
+  // past the budget).
   const int64_t updates = trainer.agent().updates();
-  EXPECT_GE(updates, 200 - 50 + 1);
+  EXPECT_GE(updates, 200 - 50);
   EXPECT_LE(updates, 200 - 50 + 1 + 14);
   const std::string metrics = dir + "/metrics.jsonl";
   EXPECT_GT(count_lines(metrics, "episode"), 0);
