@@ -51,10 +51,11 @@ TEST(InProcessTrainerTest, AShortRunTrainsAndWritesEveryKindOfMetric) {
   EXPECT_EQ(r.episodes, 2);
   EXPECT_GE(r.success_rate, 0.0);
   EXPECT_LE(r.success_rate, 1.0);
-  // One update per env step once the 50 warm-up transitions are stored
-  // (150 when the last episode ends at step 200 exactly, as it does with
-  // coverage masks); the run finishes its last episode (at most 14 steps
-  // past the budget).
+  // One update per env step once B_t holds the 50 warm-up transitions; the
+  // 3-step recorder emits a transition up to 2 steps after its first step
+  // (at once at an episode end), so where episodes end moves the count by
+  // one or two (150 with coverage masks, at least 151 before). The run
+  // finishes its last episode (at most 14 steps past the budget).
   const int64_t updates = trainer.agent().updates();
   EXPECT_GE(updates, 200 - 50);
   EXPECT_LE(updates, 200 - 50 + 1 + 14);
