@@ -5,7 +5,7 @@
 // --algo NAME measures a baseline (agent.h) instead: the same figures, with
 // observations counted inside its update (each agent builds its own batch).
 //
-// Usage: learner_bench [--updates N] [--batch B] [--algo NAME] [--help]
+// Usage: learner_bench [--updates N] [--batch B] [--algo NAME] [--context-max 0|1] [--help]
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -90,7 +90,7 @@ int run_agent(Algorithm algo, int updates, int batch) {
   return 0;
 }
 
-int run(int updates, int batch) {
+int run(int updates, int batch, bool context_max) {
   const AppConfig app = load_app_config(default_app_config_path());
   ReplayConfig rc;
   rc.samples_per_insert = 0;
@@ -98,7 +98,9 @@ int run(int updates, int batch) {
   ReplayBuffer buffer(train_buffer_options(rc));
   fill(buffer, app, 60);
   ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
-  OursAgent agent(obs.object_dim(), OursConfig{}, app.sim.primitive);
+  OursConfig oc;
+  oc.actor.context_max = oc.critic.context_max = context_max;
+  OursAgent agent(obs.object_dim(), oc, app.sim.primitive);
   BatchBuilder builder(obs, agent);
   std::vector<Transition> sample;
   AgentBatch b;
@@ -126,8 +128,8 @@ int run(int updates, int batch) {
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
   const double per_update = (t_sample + t_build + t_update) / updates;
-  std::printf("batch %d, %d updates, object_dim %d, buffer %zu transitions\n", batch, updates,
-              obs.object_dim(), buffer.size());
+  std::printf("batch %d, %d updates, object_dim %d, context %s, buffer %zu transitions\n", batch,
+              updates, obs.object_dim(), context_max ? "mean+max" : "mean", buffer.size());
   std::printf("per update: sample %.2f ms, observations %.2f ms, TD3 update %.2f ms CPU\n",
               1e3 * t_sample / updates, 1e3 * t_build / updates, 1e3 * t_update / updates);
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
@@ -143,13 +145,15 @@ int main(int argc, char** argv) {
   int updates = 30;
   int batch = flatslide::TrainerConfig{}.batch_size;
   std::string algo = "ours";
+  bool context_max = flatslide::OursConfig{}.actor.context_max;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
-      std::printf("usage: learner_bench [--updates N] [--batch B] [--algo NAME]\n"
+      std::printf("usage: learner_bench [--updates N] [--batch B] [--algo NAME] [--context-max 0|1]\n"
                   "Learner updates/s, samples/s and the 9-object action time of the default\n"
                   "configuration, one thread (CPU time); last line is JSON. --algo: one of\n"
-                  "ours (default), pdqn, mpdqn, qtd3, arbitrary_td3.\n");
+                  "ours (default), pdqn, mpdqn, qtd3, arbitrary_td3. --context-max: ours with\n"
+                  "(1, the default) or without (0) the max over the other objects.\n");
       return 0;
     }
     if (i + 1 >= argc) {
@@ -159,6 +163,7 @@ int main(int argc, char** argv) {
     if (a == "--updates") updates = std::atoi(argv[++i]);
     else if (a == "--batch") batch = std::atoi(argv[++i]);
     else if (a == "--algo") algo = argv[++i];
+    else if (a == "--context-max") context_max = std::string(argv[++i]) == "1";
     else {
       std::fprintf(stderr, "learner_bench: unknown option %s (see --help)\n", a.c_str());
       return 2;
@@ -171,7 +176,7 @@ int main(int argc, char** argv) {
                    flatslide::kAlgorithmNames);
       return 2;
     }
-    if (*parsed == flatslide::Algorithm::kOurs) return flatslide::run(updates, batch);
+    if (*parsed == flatslide::Algorithm::kOurs) return flatslide::run(updates, batch, context_max);
     return flatslide::run_agent(*parsed, updates, batch);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "learner_bench: %s\n", e.what());

@@ -9,20 +9,29 @@ namespace {
 
 using Mat = nn::Mat<float>;
 
+SetNetSpec spec(bool context_max) {
+  SetNetSpec s{{6, 5}, {7}, false};
+  s.context_max = context_max;
+  return s;
+}
+
 // Two states (3 and 2 objects); outputs queried at three columns.
 struct Fixture {
-  SetNet net{/*object_dim=*/4, /*extra_dim=*/2, /*out_dim=*/1, SetNetSpec{{6, 5}, {7}, false}};
+  SetNet net;
   Mat x = Mat::Random(4, 5);
   std::vector<int> offsets = {0, 3, 5};
   std::vector<int> query = {0, 2, 4};
   Mat extra = Mat::Random(2, 3);
-  Fixture() { net.init(3); }
+  explicit Fixture(bool context_max = false)
+      : net(/*object_dim=*/4, /*extra_dim=*/2, /*out_dim=*/1, spec(context_max)) {
+    net.init(3);
+  }
   // Loss = sum of outputs (so dL/dy = 1).
   double loss() { return net.forward(x, offsets, query, extra).sum(); }
 };
 
-TEST(SetNetTest, ParameterGradientsMatchFiniteDifferences) {
-  Fixture f;
+void expect_parameter_gradients(bool context_max) {
+  Fixture f(context_max);
   f.net.zero_grad();
   f.loss();
   f.net.backward(Mat::Ones(1, 3));
@@ -44,8 +53,14 @@ TEST(SetNetTest, ParameterGradientsMatchFiniteDifferences) {
   EXPECT_GT(checked, 20);
 }
 
-TEST(SetNetTest, ExtraInputGradientMatchesFiniteDifferences) {
-  Fixture f;
+TEST(SetNetTest, ParameterGradientsMatchFiniteDifferences) { expect_parameter_gradients(false); }
+
+TEST(SetNetTest, ParameterGradientsMatchFiniteDifferencesWithTheMaxContext) {
+  expect_parameter_gradients(true);
+}
+
+void expect_extra_gradients(bool context_max) {
+  Fixture f(context_max);
   f.net.zero_grad();
   f.loss();
   const Mat d_extra = f.net.backward(Mat::Ones(1, 3));
@@ -62,23 +77,59 @@ TEST(SetNetTest, ExtraInputGradientMatchesFiniteDifferences) {
   }
 }
 
+TEST(SetNetTest, ExtraInputGradientMatchesFiniteDifferences) {
+  expect_extra_gradients(false);
+  expect_extra_gradients(true);
+}
+
+// The definition, computed by hand from the net's own encoder and head:
+// head([e_k; mean_j e_j; max_{j != k} e_j; extra_k]), the max 0 for an
+// object alone in its state.
+TEST(SetNetTest, MaxContextIsTheMaxOverTheOtherObjects) {
+  Fixture f(true);
+  const std::vector<int> offsets = {0, 3, 4, 5};  // 3 objects, then two alone
+  const Mat out = f.net.forward(f.x, offsets, f.query, f.extra);
+  const Mat e = f.net.encoder().forward(f.x);
+  const int w = static_cast<int>(e.rows());
+  Mat in(3 * w + 2, 3);
+  for (int q = 0; q < 3; ++q) {
+    const int k = f.query[q];
+    const int s = k < 3 ? 0 : k - 2;
+    const int begin = offsets[s], end = offsets[s + 1];
+    in.col(q).head(w) = e.col(k);
+    in.col(q).segment(w, w) = e.middleCols(begin, end - begin).rowwise().mean();
+    Mat others = Mat::Zero(w, 1);
+    for (int j = begin; j < end; ++j) {
+      if (j != k) others = others.cwiseMax(e.col(j));  // e >= 0 (ReLU)
+    }
+    in.col(q).segment(2 * w, w) = others;
+    in.col(q).tail(2) = f.extra.col(q);
+  }
+  const Mat expected = f.net.head().forward(in);
+  for (int q = 0; q < 3; ++q) EXPECT_NEAR(out(0, q), expected(0, q), 1e-5) << q;
+}
+
 TEST(SetNetTest, OutputOfAnObjectDependsOnItsOwnStateOnly) {
-  Fixture f;
-  const Mat before = f.net.forward(f.x, f.offsets, f.query, f.extra);
-  f.x.col(4) *= 2;  // an object of the second state
-  const Mat after = f.net.forward(f.x, f.offsets, f.query, f.extra);
-  EXPECT_EQ(before(0, 0), after(0, 0));
-  EXPECT_EQ(before(0, 1), after(0, 1));
-  EXPECT_NE(before(0, 2), after(0, 2));
+  for (const bool context_max : {false, true}) {
+    Fixture f(context_max);
+    const Mat before = f.net.forward(f.x, f.offsets, f.query, f.extra);
+    f.x.col(4) *= 2;  // an object of the second state
+    const Mat after = f.net.forward(f.x, f.offsets, f.query, f.extra);
+    EXPECT_EQ(before(0, 0), after(0, 0)) << context_max;
+    EXPECT_EQ(before(0, 1), after(0, 1)) << context_max;
+    EXPECT_NE(before(0, 2), after(0, 2)) << context_max;
+  }
 }
 
 TEST(SetNetTest, ObjectOrderWithinAStateDoesNotMatter) {
-  Fixture f;
-  const Mat before = f.net.forward(f.x, f.offsets, {0}, f.extra.leftCols(1));
-  Mat swapped = f.x;
-  swapped.col(1).swap(swapped.col(2));
-  const Mat after = f.net.forward(swapped, f.offsets, {0}, f.extra.leftCols(1));
-  EXPECT_NEAR(before(0, 0), after(0, 0), 1e-6);
+  for (const bool context_max : {false, true}) {
+    Fixture f(context_max);
+    const Mat before = f.net.forward(f.x, f.offsets, {0}, f.extra.leftCols(1));
+    Mat swapped = f.x;
+    swapped.col(1).swap(swapped.col(2));
+    const Mat after = f.net.forward(swapped, f.offsets, {0}, f.extra.leftCols(1));
+    EXPECT_NEAR(before(0, 0), after(0, 0), 1e-6) << context_max;
+  }
 }
 
 }  // namespace

@@ -52,12 +52,14 @@ TEST(InProcessTrainerTest, AShortRunTrainsAndWritesEveryKindOfMetric) {
   EXPECT_GE(r.success_rate, 0.0);
   EXPECT_LE(r.success_rate, 1.0);
   // One update per env step once B_t holds the 50 warm-up transitions; the
-  // 3-step recorder emits a transition up to 2 steps after its first step
-  // (at once at an episode end), so where episodes end moves the count by
-  // one or two (150 with coverage masks, at least 151 before). The run
-  // finishes its last episode (at most 14 steps past the budget).
+  // 3-step recorder emits a transition up to n_step - 1 = 2 steps after its
+  // first step (at once at an episode end), so B_t reaches 50 at env step 50
+  // to 52 and where episodes end moves the count by up to two (151 with the
+  // mean context before coverage masks, 150 with them, 149 with the max
+  // context). The run finishes its last episode (at most 14 steps past the
+  // budget).
   const int64_t updates = trainer.agent().updates();
-  EXPECT_GE(updates, 200 - 50);
+  EXPECT_GE(updates, 200 - 50 - 2);
   EXPECT_LE(updates, 200 - 50 + 1 + 14);
   const std::string metrics = dir + "/metrics.jsonl";
   EXPECT_GT(count_lines(metrics, "episode"), 0);

@@ -1,5 +1,6 @@
 #include "flatslide/set_net.h"
 
+#include <limits>
 #include <stdexcept>
 
 #include "flatslide/nn/layers.h"
@@ -36,8 +37,9 @@ SetNet::SetNet(int object_dim, int extra_dim, int out_dim, const SetNetSpec& spe
       extra_dim_(extra_dim),
       out_dim_(out_dim),
       width_(spec.encoder.empty() ? 0 : spec.encoder.back()),
+      context_max_(spec.context_max),
       enc_(spec.encoder.empty() ? nn::Sequential<float>{} : make_encoder(object_dim, spec)),
-      head_(make_head(2 * width_ + extra_dim, out_dim, spec)) {
+      head_(make_head((spec.context_max ? 3 : 2) * width_ + extra_dim, out_dim, spec)) {
   if (spec.encoder.empty()) throw std::invalid_argument("SetNetSpec.encoder is empty");
 }
 
@@ -62,14 +64,50 @@ nn::CMap<float> SetNet::forward(const nn::CRef<float>& x, const std::vector<int>
     const int count = offsets[s + 1] - offsets[s];
     context_.col(s) = e.middleCols(offsets[s], count).rowwise().sum() / float(std::max(1, count));
   }
-  head_in_.resize(2 * width_ + extra_dim_, static_cast<Eigen::Index>(query.size()));
+  head_in_.resize(width_ + context_rows() + extra_dim_, static_cast<Eigen::Index>(query.size()));
   for (size_t q = 0; q < query.size(); ++q) {
     const int j = query[q];
     head_in_.col(q).head(width_) = e.col(j);
     head_in_.col(q).segment(width_, width_) = context_.col(state_of_[j]);
     if (extra_dim_ > 0) head_in_.col(q).tail(extra_dim_) = extra.col(q);
   }
+  if (context_max_) max_over_others(e);
   return head_.forward(head_in_);
+}
+
+// Rows 2w..3w of head_in_: per queried object k, the elementwise max of e
+// over the other objects of its state (0 when k is alone). Column by
+// column, so Eigen vectorises it; e is kept for the backward pass.
+void SetNet::max_over_others(const nn::CRef<float>& e) {
+  enc_out_ = e;
+  for (size_t q = 0; q < query_.size(); ++q) {
+    const int k = query_[q];
+    const int s = state_of_[k];
+    auto m = head_in_.col(q).segment(2 * width_, width_);
+    m.setConstant(-std::numeric_limits<float>::infinity());
+    for (int j = offsets_[s]; j < offsets_[s + 1]; ++j) {
+      if (j != k) m = m.cwiseMax(e.col(j));
+    }
+    if (offsets_[s + 1] - offsets_[s] < 2) m.setZero();
+  }
+}
+
+// d_max: w x queries, dL/d m_k. Each row's gradient goes to the first other
+// object whose e equals the max in that row (ties are measure-zero except
+// at 0, where the encoder's ReLU passes no gradient anyway).
+void SetNet::max_backward(const nn::CRef<float>& d_max) {
+  for (Eigen::Index q = 0; q < d_max.cols(); ++q) {
+    const int k = query_[q];
+    const int s = state_of_[k];
+    const auto m = head_in_.col(q).segment(2 * width_, width_).array();
+    open_.setOnes(width_);
+    for (int j = offsets_[s]; j < offsets_[s + 1]; ++j) {
+      if (j == k) continue;
+      const auto hit = (enc_out_.col(j).array() == m).cast<float>() * open_.array();
+      d_enc_.col(j).array() += hit * d_max.col(q).array();
+      open_.array() -= hit;
+    }
+  }
 }
 
 nn::CMap<float> SetNet::backward(const nn::CRef<float>& dy) {
@@ -89,6 +127,7 @@ nn::CMap<float> SetNet::backward(const nn::CRef<float>& dy) {
     if (count == 0) continue;
     d_enc_.middleCols(offsets_[s], count).colwise() += d_context.col(s) / float(count);
   }
+  if (context_max_) max_backward(dh.middleRows(2 * width_, width_));
   enc_.backward(d_enc_, /*need_dx=*/false);
   auto d_extra = d_extra_.shape(extra_dim_, static_cast<Eigen::Index>(query_.size()));
   if (extra_dim_ > 0) d_extra = dh.bottomRows(extra_dim_);
@@ -119,7 +158,8 @@ void SetNet::init(uint64_t seed) {
 }
 
 std::string SetNet::describe() const {
-  return "SetNet(enc=" + enc_.describe() + ";head=" + head_.describe() + ")";
+  return "SetNet(enc=" + enc_.describe() + (context_max_ ? ";context=mean+max" : "") +
+         ";head=" + head_.describe() + ")";
 }
 
 void SetNet::soft_update_from(const SetNet& source, double tau) {

@@ -108,6 +108,9 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   bool layer_norm = a.actor.layer_norm;
   r.read("layer_norm", layer_norm);
   a.actor.layer_norm = a.critic.layer_norm = layer_norm;
+  bool context_max = a.actor.context_max;
+  r.read("context_max", context_max);
+  a.actor.context_max = a.critic.context_max = context_max;
   r.read("preact_penalty", a.preact_penalty, closed(0, 10));
   r.read("bc_weight", a.bc_weight, closed(0, 100));
   r.read("actor_lr", a.actor_lr, open_closed(0, 1));
@@ -245,6 +248,7 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  critic_encoder: " << widths(a.critic.encoder)
     << "\n  critic_head: " << widths(a.critic.head)
     << "\n  layer_norm: " << (a.actor.layer_norm ? "true" : "false")
+    << "\n  context_max: " << (a.actor.context_max ? "true" : "false")
     << "\n  preact_penalty: " << d(a.preact_penalty) << "\n  bc_weight: " << d(a.bc_weight)
     << "\n  actor_lr: " << d(a.actor_lr)
     << "\n  critic_lr: " << d(a.critic_lr) << "\n  tau: " << d(a.tau)

@@ -1,9 +1,16 @@
 // A per-object network with a scene context (weight sharing, DeepSets):
 //   e_j   = enc(x_j)                 for every object j of a state
 //   c     = mean of e_j over the state's objects
-//   out_k = head([e_k; c; extra_k])  for the queried objects k
+//   m_k   = elementwise max of e_j over the state's objects j != k
+//           (SetNetSpec::context_max; 0 when k is alone)
+//   out_k = head([e_k; c; m_k; extra_k])  for the queried objects k
+//           (head([e_k; c; extra_k]) without context_max)
 // The same weights serve every object and any object count; the context
-// lets object k's output depend on the rest of the scene.
+// lets object k's output depend on the rest of the scene. The mean dilutes
+// one object's features by the object count; the max over the others keeps
+// "some other object is X" (another target not yet graspable, a neighbour
+// at the edge) at full strength whatever the count, and leaves k itself out
+// so the head can tell k's features from the others'.
 //
 // Batch layout (nn/types.h): one object per column. `x` holds the objects of
 // several states, state by state; `offsets` (size S + 1) says state s owns
@@ -27,6 +34,7 @@ struct SetNetSpec {
   std::vector<int> head = {128};          // hidden widths of head
   bool tanh_output = false;               // outputs squashed to (-1, 1)
   bool layer_norm = false;                // LayerNorm after each hidden Linear
+  bool context_max = false;               // m_k (above) in the head's input
 };
 
 class SetNet {
@@ -55,11 +63,20 @@ class SetNet {
   nn::Sequential<float>& head() { return head_; }
 
  private:
+  int context_rows() const { return context_max_ ? 2 * width_ : width_; }
+  void max_over_others(const nn::CRef<float>& e);
+  void max_backward(const nn::CRef<float>& d_max);
+
   int object_dim_, extra_dim_, out_dim_, width_;
+  bool context_max_;
   nn::Sequential<float> enc_, head_;
   // State of the last forward.
   std::vector<int> offsets_, query_, state_of_;
   Mat context_, head_in_, d_enc_, d_context_;
+  // context_max: the encoder's output of the last forward; per row, whether
+  // the max's gradient is still unassigned (backward).
+  Mat enc_out_;
+  nn::Vec<float> open_;
   nn::Buffer<float> d_extra_;
 };
 
