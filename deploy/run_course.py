@@ -2,6 +2,7 @@
 """The course of a distributed run, from its files (Python 3 standard library).
 
 Usage: deploy/run_course.py RUN_DIR [--after-updates N] [--last-versions V]
+                            [--by-targets MINUTES]
 
 - Curriculum, from RUN_DIR/logs/monitor.log: minutes at each mu, the first
   minute at each mu, and how often mu changed. A resumed run restarts the
@@ -11,10 +12,14 @@ Usage: deploy/run_course.py RUN_DIR [--after-updates N] [--last-versions V]
   ended (success, fell, step_limit), in percent; where the episode lines say
   which were greedy (runs after commit 7f8c752), greedy and exploring
   episodes apart.
+- With --by-targets: greedy episodes (not demo-state starts) per target
+  count and window of MINUTES of the learner's clock (the "time" of the
+  update lines before each episode's update count), how they ended.
 - Evaluations, from RUN_DIR/evals.jsonl: per suite, the mean success over
   the evaluator's evaluations of weight versions within V of the last
   (default 1500), a steadier figure of the run's end than one snapshot.
 """
+import bisect
 import collections
 import json
 import re
@@ -63,6 +68,32 @@ def print_episodes(path, after_updates):
         print(f"{kind}, {n} objects: {total} episodes; {shares}")
 
 
+def print_by_targets(path, minutes):
+    updates, times, episodes = [], [], []
+    for line in open(path):
+        e = json.loads(line)
+        if e.get("type") == "update" and "time" in e:
+            updates.append(e["updates"])
+            times.append(e["time"])
+        elif e.get("type") == "episode" and e.get("greedy") and not e["demo_start"]:
+            episodes.append(e)
+    if not times:
+        print("run_course: no update lines with a time", file=sys.stderr)
+        return
+    ends = collections.defaultdict(collections.Counter)
+    for e in episodes:
+        i = min(bisect.bisect_left(updates, e["updates"]), len(times) - 1)
+        window = int((times[i] - times[0]) / 60 // minutes)
+        ends[(window, e["targets"])][e["end"]] += 1
+    print(f"greedy episodes by target count, {minutes:g}-minute windows of the learner's clock:")
+    for window, targets in sorted(ends):
+        counts = ends[(window, targets)]
+        total = sum(counts.values())
+        shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(counts.items()))
+        print(f"minutes {window * minutes:g}-{(window + 1) * minutes:g}, {targets} targets: "
+              f"{total} episodes; {shares}")
+
+
 def print_evaluations(path, last_versions):
     try:
         rows = [json.loads(line) for line in open(path) if line.strip()]
@@ -97,6 +128,8 @@ def main(argv):
         return 1
     print_curriculum(points)
     print_episodes(f"{run}/metrics.jsonl", after)
+    if "--by-targets" in argv:
+        print_by_targets(f"{run}/metrics.jsonl", float(argv[argv.index("--by-targets") + 1]))
     last = int(argv[argv.index("--last-versions") + 1]) if "--last-versions" in argv else 1500
     print_evaluations(f"{run}/evals.jsonl", last)
     return 0
