@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
                   "Learner updates/s, samples/s and the 9-object action time of the default\n"
                   "configuration, one thread (CPU time); last line is JSON. --algo: one of\n"
                   "ours (default), pdqn, mpdqn, qtd3, arbitrary_td3. --context-max: ours with\n"
-                  "(1, the default) or without (0) the max over the other objects.\n");
+                  "(1) or without (0, the default) the max over the other objects.\n");
       return 0;
     }
     if (i + 1 >= argc) {

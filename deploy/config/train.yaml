@@ -52,7 +52,7 @@ agent:                           # the learner; TD3 settings below serve every a
   critic_encoder: [128, 128]     # widths, per-object encoder of each critic
   critic_head: [128]             # widths, critic head
   layer_norm: true               # bool, LayerNorm after every hidden layer
-  context_max: true              # bool, heads see the max over the other objects' encodings besides the mean (docs/learning.md); true since runs/full6
+  context_max: false             # bool, heads also see the max over the other objects' encodings (docs/learning.md); runs/full6 had it on
   preact_penalty: 0.01           # unitless, mean(u^2) weight keeping tanh(u) unsaturated
   bc_weight: 1.0                 # unitless, Q-filtered behaviour cloning toward stored actions (ours, qtd3); 0 = the paper's actor loss
   actor_lr: 0.0003               # Adam learning rate of the policy

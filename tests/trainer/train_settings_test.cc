@@ -33,7 +33,7 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.trainer.eval_suite = "deploy/suites/r3.yaml";
   s.agent.critic.encoder = {64, 32};
   s.agent.actor.layer_norm = s.agent.critic.layer_norm = true;
-  s.agent.actor.context_max = s.agent.critic.context_max = false;
+  s.agent.actor.context_max = s.agent.critic.context_max = true;
   s.agent.critic_lr = 1e-4;
   s.replay.n_step = 3;
   s.observation.ego_channels = {true, false, true, false, true};

@@ -66,16 +66,16 @@ struct OursConfig {
   // gradient (a saturated tanh froze d at d_min in early runs).
   // LayerNorm on by default: the one-object runs of docs/learning.md learned
   // to 94% with it, and without it stalled below 50%.
-  // The max over the other objects in the heads' context (set_net.h) on by
-  // default since runs/full6: three runs with the mean alone (full3-full5)
-  // stalled at 55-61% greedy success with two targets, against 85-91% with
-  // one, whatever the object count (deploy/run_course.py runs/full5).
+  // The max over the other objects in the heads' context (set_net.h) is
+  // off: runs/full6, with it on, learned more slowly than full4 and full5
+  // without it (greedy success with one target 74-77% against 78-82% at
+  // minutes 15-45, falls 13-20% against 8-13%; docs/learning.md).
   SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true,
-                   /*context_max=*/true};
+                   /*context_max=*/false};
   double preact_penalty = 1e-2;
   double bc_weight = 1.0;        // Q-filtered behaviour cloning (above); 0 = off
   SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true,
-                    /*context_max=*/true};
+                    /*context_max=*/false};
   double actor_lr = 3e-4;
   double critic_lr = 3e-4;
   double tau = 0.005;            // Polyak factor of the target networks
