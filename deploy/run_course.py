@@ -52,6 +52,13 @@ def print_curriculum(points):
         print(f"mu {mu}: {at[mu] / 60:.1f} min in all, first at minute {first[mu] / 60:.1f}")
 
 
+def ended(counts):
+    """'N episodes; end share%, ...' of a Counter of episode ends."""
+    total = sum(counts.values())
+    shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(counts.items()))
+    return f"{total} episodes; {shares}"
+
+
 def print_episodes(path, after_updates):
     ends = collections.defaultdict(collections.Counter)
     for line in open(path):
@@ -62,10 +69,7 @@ def print_episodes(path, after_updates):
         ends[(kind, e["objects"])][e["end"]] += 1
     print(f"training episodes after update {after_updates} (no demo-state starts):")
     for kind, n in sorted(ends):
-        counts = ends[(kind, n)]
-        total = sum(counts.values())
-        shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(counts.items()))
-        print(f"{kind}, {n} objects: {total} episodes; {shares}")
+        print(f"{kind}, {n} objects: {ended(ends[(kind, n)])}")
 
 
 def print_by_targets(path, minutes):
@@ -87,11 +91,8 @@ def print_by_targets(path, minutes):
         ends[(window, e["targets"])][e["end"]] += 1
     print(f"greedy episodes by target count, {minutes:g}-minute windows of the learner's clock:")
     for window, targets in sorted(ends):
-        counts = ends[(window, targets)]
-        total = sum(counts.values())
-        shares = ", ".join(f"{k} {100 * v / total:.0f}%" for k, v in sorted(counts.items()))
         print(f"minutes {window * minutes:g}-{(window + 1) * minutes:g}, {targets} targets: "
-              f"{total} episodes; {shares}")
+              f"{ended(ends[(window, targets)])}")
 
 
 def print_evaluations(path, last_versions):
