@@ -63,6 +63,8 @@ agent:                           # the learner; TD3 settings below serve every a
   target_noise_clip: 0.1         # action units, its clip
   grad_clip: 10.0                # global gradient norm
   seed: 1                        # weight initialisation
+  search_d: []                   # action units, ours: a_d offsets searched around each proposal at act time, scored by min(Q1, Q2) ([] and search_theta [] = off)
+  search_theta: []               # action units (x pi rad), ours: a_theta offsets of that search
 
 replay:                          # train buffer B_t and demo buffer B_d
   capacity_transitions: 200000   # count, per buffer

@@ -99,6 +99,62 @@ TEST(OursAgentTest, ActPicksOnlySlidableObjects) {
   }
 }
 
+// min(Q1, Q2) of one object's action, one critic query at a time.
+float twin_min(OursAgent& agent, const std::vector<float>& x, int n, int k, float a_d,
+               float a_theta) {
+  const Eigen::Map<const nn::Mat<float>> xs(x.data(), kDim, n);
+  nn::Mat<float> extra(3, 1);
+  extra << a_d, std::cos(std::numbers::pi_v<float> * a_theta),
+      std::sin(std::numbers::pi_v<float> * a_theta);
+  const float q1 = agent.critic(0).forward(xs, {0, n}, {k}, extra)(0, 0);
+  const float q2 = agent.critic(1).forward(xs, {0, n}, {k}, extra)(0, 0);
+  return std::min(q1, q2);
+}
+
+// The act-time search against a brute force over the same grid: the chosen
+// object and action are the best candidate by min(Q1, Q2) over every
+// object's grid around its proposal, with a_d clamped and a_theta wrapped
+// (offsets this large reach both), and never worse than the proposal itself.
+TEST(OursAgentTest, ActTimeSearchPicksTheBestCandidateOfTheGrid) {
+  OursConfig config;
+  config.search_d = {0.5, 1.5};
+  config.search_theta = {0.9};
+  OursAgent agent(kDim, config, PrimitiveConfig{});
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> u(-1, 1);
+  const int n = 4;
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<float> x(n * kDim);
+    for (float& v : x) v = u(rng);
+    for (int j = 0; j < n; ++j) x[j * kDim + kFeatFell] = 0, x[j * kDim + kFeatReachRatio] = 0.5f;
+    const ActionChoice c = agent.act(x.data(), n, {}, rng);
+    const Eigen::Map<const nn::Mat<float>> xs(x.data(), kDim, n);
+    const nn::Mat<float> a =
+        agent.actor().forward(xs, {0, n}, {0, 1, 2, 3}, nn::Mat<float>(0, n)).array().tanh();
+    int best_k = -1;
+    float best = 0, best_d = 0, best_t = 0;
+    for (int k = 0; k < n; ++k) {
+      const float own = twin_min(agent, x, n, k, a(0, k), a(1, k));
+      float top = own;
+      for (float dd : {0.f, 0.5f, -0.5f, 1.5f, -1.5f}) {
+        for (float dt : {0.f, 0.9f, -0.9f}) {
+          const float cd = std::clamp(a(0, k) + dd, -1.f, 1.f);
+          float ct = a(1, k) + dt;
+          ct -= 2.f * std::floor((ct + 1.f) / 2.f);
+          const float v = twin_min(agent, x, n, k, cd, ct);
+          top = std::max(top, v);
+          if (best_k < 0 || v > best) best_k = k, best = v, best_d = cd, best_t = ct;
+        }
+      }
+      EXPECT_NEAR(c.q[k], top, 1e-5) << "object " << k;
+      EXPECT_GE(c.q[k], own - 1e-6f);
+    }
+    EXPECT_EQ(c.object, best_k);
+    EXPECT_NEAR(c.a_d, best_d, 1e-6);
+    EXPECT_NEAR(c.a_theta, best_t, 1e-6);
+  }
+}
+
 }  // namespace
 }  // namespace flatslide
 

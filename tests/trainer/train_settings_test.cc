@@ -35,6 +35,8 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.actor.layer_norm = s.agent.critic.layer_norm = true;
   s.agent.actor.context_max = s.agent.critic.context_max = true;
   s.agent.critic_lr = 1e-4;
+  s.agent.search_d = {0.05, 0.125};
+  s.agent.search_theta = {0.3};
   s.replay.n_step = 3;
   s.observation.ego_channels = {true, false, true, false, true};
   s.observation.ego_coverage = true;
@@ -66,6 +68,12 @@ TEST(TrainSettingsTest, UnknownKeyNamesFileLineAndKey) {
 TEST(TrainSettingsTest, ValueOutOfRangeNamesTheRange) {
   const std::string e = error_of("agent:\n  tau: 2\n");
   EXPECT_NE(e.find("t.yaml:2: agent.tau: 2 is out of range [0"), std::string::npos) << e;
+}
+
+TEST(TrainSettingsTest, SearchOffsetsMustBePositive) {
+  const std::string e = error_of("agent:\n  search_d: [0.1, 0]\n");
+  EXPECT_NE(e.find("t.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("agent.search_d"), std::string::npos) << e;
 }
 
 TEST(TrainSettingsTest, MoreTargetsThanObjectsIsRejected) {

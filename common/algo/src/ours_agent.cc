@@ -66,18 +66,25 @@ ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
   const std::vector<int> offsets = {0, n};
   query_ = all_columns(n);
   empty_.resize(0, n);
-  const nn::Mat<float> a = squash(actor_.forward(xs, offsets, query_, empty_));
+  nn::Mat<float> a = squash(actor_.forward(xs, offsets, query_, empty_));
   critic_inputs(a, extra_);
   const auto q = q1_.forward(xs, offsets, query_, extra_);
+  std::vector<float> score(q.data(), q.data() + n);
   std::vector<int> slidable;
-  c.q.assign(n, std::numeric_limits<float>::quiet_NaN());
   for (int j = 0; j < n; ++j) {
-    if (!ObservationBuilder::slidable(x + static_cast<size_t>(j) * object_dim_)) continue;
-    slidable.push_back(j);
-    c.q[j] = q(0, j);
-    if (c.object < 0 || q(0, j) > q(0, c.object)) c.object = j;
+    if (ObservationBuilder::slidable(x + static_cast<size_t>(j) * object_dim_)) {
+      slidable.push_back(j);
+    }
   }
   if (slidable.empty()) return c;
+  if (!config_.search_d.empty() || !config_.search_theta.empty()) {
+    search_around(xs, offsets, slidable, a, score);
+  }
+  c.q.assign(n, std::numeric_limits<float>::quiet_NaN());
+  for (int j : slidable) {
+    c.q[j] = score[j];
+    if (c.object < 0 || score[j] > score[c.object]) c.object = j;
+  }
   if (explore.epsilon > 0 && uniform01(rng) < explore.epsilon) {
     c.object = slidable[uniform_index(rng, slidable.size())];
   }
@@ -88,6 +95,54 @@ ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
     c.a_theta = wrap_unit(c.a_theta + float(explore.delta * standard_normal(rng)));
   }
   return c;
+}
+
+namespace {
+// {0, +-o for o in offsets}, in action units.
+std::vector<float> symmetric(const std::vector<double>& offsets) {
+  std::vector<float> s = {0.0f};
+  for (double o : offsets) {
+    s.push_back(float(o));
+    s.push_back(float(-o));
+  }
+  return s;
+}
+}  // namespace
+
+void OursAgent::search_around(const nn::CRef<float>& x, const std::vector<int>& offsets,
+                              const std::vector<int>& slidable, nn::Mat<float>& a,
+                              std::vector<float>& score) {
+  const std::vector<float> sd = symmetric(config_.search_d);
+  const std::vector<float> st = symmetric(config_.search_theta);
+  const int per = static_cast<int>(sd.size() * st.size());
+  const int count = per * static_cast<int>(slidable.size());
+  query_.clear();
+  nn::Mat<float> cand(kActionDim, count);
+  for (int j : slidable) {
+    for (float dd : sd) {
+      for (float dt : st) {
+        const auto col = static_cast<Eigen::Index>(query_.size());
+        cand(0, col) = std::clamp(a(0, j) + dd, -1.0f, 1.0f);
+        cand(1, col) = wrap_unit(a(1, j) + dt);
+        query_.push_back(j);
+      }
+    }
+  }
+  critic_inputs(cand, extra_);
+  const auto q1 = q1_.forward(x, offsets, query_, extra_);
+  const std::vector<float> v1(q1.data(), q1.data() + count);
+  const auto q2 = q2_.forward(x, offsets, query_, extra_);
+  for (size_t i = 0; i < slidable.size(); ++i) {
+    int best = -1;
+    float best_value = 0;
+    for (int m = 0; m < per; ++m) {
+      const int col = static_cast<int>(i) * per + m;
+      const float v = std::min(v1[col], q2(0, col));
+      if (best < 0 || v > best_value) best = col, best_value = v;
+    }
+    a.col(slidable[i]) = cand.col(best);
+    score[slidable[i]] = best_value;
+  }
 }
 
 SlideAction OursAgent::to_slide(const ActionChoice& c) const {

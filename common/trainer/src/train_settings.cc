@@ -36,6 +36,16 @@ void read_widths(MapReader& r, std::string_view key, std::vector<int>& widths) {
   if (widths.empty()) n->fail("at least one width is required");
 }
 
+// Act-time search offsets (OursConfig::search_d), action units in (0, 2].
+void read_offsets(MapReader& r, std::string_view key, std::vector<double>& offsets) {
+  auto n = r.get(key);
+  if (!n) return;
+  offsets.clear();
+  for_each_element(*n, [&](const YamlNode& e) {
+    offsets.push_back(read_double(e, open_closed(0, 2)));
+  });
+}
+
 void read_trainer(const YamlNode& node, TrainerConfig& t) {
   MapReader r(node);
   read_int64(r, "env_steps", t.env_steps, 1, int64_t{1} << 40);
@@ -121,6 +131,8 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("target_noise_clip", a.target_noise_clip, closed(0, 2));
   r.read("grad_clip", a.grad_clip, open_closed(0, 1e9));
   r.read("seed", a.seed);
+  read_offsets(r, "search_d", a.search_d);
+  read_offsets(r, "search_theta", a.search_theta);
   r.finish();
 }
 
@@ -158,6 +170,12 @@ std::string widths(const std::vector<int>& w) {
   std::string s = "[";
   for (size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + std::to_string(w[i]);
   return s + "]";
+}
+
+std::string offsets_text(const std::vector<double>& offsets) {
+  std::string o = "[";
+  for (size_t i = 0; i < offsets.size(); ++i) o += (i ? ", " : "") + format_double(offsets[i]);
+  return o + "]";
 }
 
 std::string flags(const std::vector<bool>& f) {
@@ -254,7 +272,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  critic_lr: " << d(a.critic_lr) << "\n  tau: " << d(a.tau)
     << "\n  policy_delay: " << a.policy_delay << "\n  target_noise: " << d(a.target_noise)
     << "\n  target_noise_clip: " << d(a.target_noise_clip) << "\n  grad_clip: " << d(a.grad_clip)
-    << "\n  seed: " << a.seed << "\n";
+    << "\n  seed: " << a.seed << "\n  search_d: " << offsets_text(a.search_d)
+    << "\n  search_theta: " << offsets_text(a.search_theta) << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions
     << "\n  capacity_bytes: " << r.capacity_bytes << "\n  demo_fraction: " << d(r.demo_fraction)
     << "\n  n_step: " << r.n_step << "\n  gamma: " << d(r.gamma) << "\n";

@@ -86,6 +86,18 @@ struct OursConfig {
   double target_noise_clip = 0.1;
   double grad_clip = 10.0;       // global gradient norm
   uint64_t seed = 1;             // weight initialisation
+  // Act-time search (ours, beyond the paper; both empty = off, the paper's
+  // act): around each slidable object's proposal a, the grid
+  // a + (s_d, s_theta) for s_d in {0, +-search_d...}, s_theta in
+  // {0, +-search_theta...} (action units; a_d clamped, a_theta wrapped) is
+  // scored by min(Q1, Q2), and the best candidate replaces the proposal; k*
+  // is then the argmax of that score. Why: the Q-filter of behaviour cloning
+  // finds the critic preferring a stored action to the policy's on 30-40% of
+  // samples, so the actor lags its critic; the twin minimum keeps the search
+  // from picking one critic's spike. Costs one critic head pass per
+  // candidate (the encoders run once). Deterministic (no random draws).
+  std::vector<double> search_d;
+  std::vector<double> search_theta;
 };
 
 // Exploration (Algorithm 1 line 25 decays both).
@@ -146,6 +158,12 @@ class OursAgent {
   // d_a for the executed objects; returns the term's loss.
   double clone_step(const AgentBatch& b, const nn::Mat<float>& a, const nn::CRef<float>& q,
                     nn::Mat<float>& d_a, UpdateStats& stats);
+  // Act-time search (OursConfig::search_d): replaces a's columns of the
+  // `slidable` objects by their best candidate, and score[j] by its
+  // min(Q1, Q2).
+  void search_around(const nn::CRef<float>& x, const std::vector<int>& offsets,
+                     const std::vector<int>& slidable, nn::Mat<float>& a,
+                     std::vector<float>& score);
 
   OursConfig config_;
   PrimitiveConfig bounds_;
