@@ -122,8 +122,11 @@ int run(const Args& a) {
     const EpisodeTally t = agent ? run_agent_episodes(env, *agent, scenes, app.seed)
                                  : run_episodes(env, expert, scenes, app.seed);
     const double success = 100.0 * t.success_rate(), mean = t.mean_actions();
-    std::printf("%s: %d episodes, success %.1f%%, actions %.2f, falls %d\n", name.c_str(),
-                t.episodes, success, mean, t.falls);
+    std::printf(
+        "%s: %d episodes, success %.1f%%, actions %.2f, falls %d (slid object %d, a target %d), "
+        "step limits %d\n",
+        name.c_str(), t.episodes, success, mean, t.falls, t.falls_pushed, t.falls_target,
+        t.step_limits);
     char buf[128];
     std::snprintf(buf, sizeof(buf), ", \"success_%s\": %.1f, \"actions_%s\": %.2f", name.c_str(),
                   success, name.c_str(), mean);

@@ -59,11 +59,14 @@ EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<S
   for (size_t i = 0; i < scenes.size(); ++i) {
     env.reset(scenes[i]);
     rng.seed(first_seed + i);
-    while (!env.done()) step_env(env, agent.act(env, Exploration{}, rng));
-    ++t.episodes;
-    t.successes += env.end() == EpisodeEnd::kSuccess ? 1 : 0;
-    t.falls += env.end() == EpisodeEnd::kFell ? 1 : 0;
-    t.actions += env.steps();
+    int slid = -1;
+    StepResult last;
+    while (!env.done()) {
+      const AgentAction action = agent.act(env, Exploration{}, rng);
+      slid = action.press ? -1 : action.slide.object;
+      last = step_env(env, action);
+    }
+    tally_episode(t, env, slid, last);
   }
   return t;
 }

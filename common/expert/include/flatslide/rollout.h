@@ -32,10 +32,17 @@ struct EpisodeTally {
   int episodes = 0;
   int successes = 0;
   int falls = 0;
+  int falls_pushed = 0;  // of the falls: the slid object itself fell (overshoot)
+  int falls_target = 0;  // of the falls: a target fell (pushed or knocked off)
+  int step_limits = 0;
   int actions = 0;  // summed over all episodes
   double success_rate() const { return episodes > 0 ? double(successes) / episodes : 0; }
   double mean_actions() const { return episodes > 0 ? double(actions) / episodes : 0; }
 };
+
+// Counts the episode that just ended in `env`; `last_slid` is the object the
+// last action slid (-1: none or a press), `last` that step's result.
+void tally_episode(EpisodeTally& t, const SlideEnv& env, int last_slid, const StepResult& last);
 
 // One episode per scene, scene i with episode seed first_seed + i.
 EpisodeTally run_episodes(SlideEnv& env, Policy& policy, const std::vector<Scene>& scenes,
