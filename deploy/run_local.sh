@@ -7,6 +7,10 @@
 # its snapshot. A process that dies is restarted with --resume (it rejoins
 # from the last checkpoint/snapshot; the loss is logged). A fresh run first
 # makes the demonstration file (replay.demo_file) unless it matches already.
+# Settings: a fresh run copies the three config files (those given, else
+# deploy/config/'s) into RUN_DIR/config/, and every process, restarts and
+# --resume included, reads those copies, so editing deploy/config/ during a
+# run changes nothing in it. With --resume, a file given replaces its copy.
 #
 #   deploy/run_local.sh --actors 2 [--resume] [--run-dir DIR] [--domain N]
 #                       [--duration SECONDS] [--no-evaluator] [--no-build]
@@ -16,8 +20,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
 
-actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 cfg=()
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; }
+actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1
+declare -A given=()
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --actors) actors=$2; shift 2 ;;
@@ -27,7 +32,9 @@ while [ $# -gt 0 ]; do
     --duration) duration=$2; shift 2 ;;
     --no-evaluator) evaluator=0; shift ;;
     --no-build) build=0; shift ;;
-    --config|--train-config|--cluster-config) cfg+=("$1" "$2"); shift 2 ;;
+    --config) given[world]=$2; shift 2 ;;
+    --train-config) given[train]=$2; shift 2 ;;
+    --cluster-config) given[cluster]=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -35,9 +42,28 @@ done
 case "$actors" in ''|*[!0-9]*) echo "run_local.sh: --actors needs a number" >&2; exit 2 ;; esac
 [ "$build" = 1 ] && "$here/setup.sh" >/dev/null
 cd "$root"
-run_dir=${run_dir:-$(sed -n 's/^run_dir: *"\{0,1\}\([^"#]*\)"\{0,1\}.*/\1/p' deploy/config/cluster.yaml | head -n1)}
+for f in "${given[@]}"; do
+  [ -f "$f" ] || { echo "run_local.sh: config file '$f' not found" >&2; exit 2; }
+done
+cluster_file=${given[cluster]:-deploy/config/cluster.yaml}
+run_dir=${run_dir:-$(sed -n 's/^run_dir: *"\{0,1\}\([^"#]*\)"\{0,1\}.*/\1/p' "$cluster_file" | head -n1)}
 run_dir=${run_dir:-runs/cluster}
 mkdir -p "$run_dir/logs"
+
+# The run's own copies of its settings (see the header).
+snap=$run_dir/config
+declare -A default_file=([world]=default.yaml [train]=train.yaml [cluster]=cluster.yaml)
+mkdir -p "$snap"
+for key in world train cluster; do
+  copy=$snap/${default_file[$key]}
+  if [ -n "${given[$key]:-}" ]; then
+    [ "$(realpath "${given[$key]}")" = "$(realpath -m "$copy")" ] || cp "${given[$key]}" "$copy"
+  elif [ -z "$resume" ] || [ ! -f "$copy" ]; then
+    cp "deploy/config/${default_file[$key]}" "$copy"
+  fi
+done
+cfg=(--config "$snap/default.yaml" --train-config "$snap/train.yaml"
+     --cluster-config "$snap/cluster.yaml")
 common=("${cfg[@]}" --run-dir "$run_dir")
 [ -n "$domain" ] && common+=(--domain "$domain")
 # Eigen and OpenMP: one thread per process (2 cores are shared by all).
