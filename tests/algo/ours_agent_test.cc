@@ -60,12 +60,16 @@ TEST(OursAgentTest, CriticFitsTerminalRewards) {
   // All transitions terminal: the critic's target is the reward itself.
   AgentBatch batch = synthetic_batch(64, 7);
   for (float& d : batch.discount) d = 0;
-  OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{});
-  std::mt19937_64 rng(1);
-  const double first = agent.update(batch, rng).critic_loss;
-  double last = first;
-  for (int i = 0; i < 300; ++i) last = agent.update(batch, rng).critic_loss;
-  EXPECT_LT(last, 0.1 * first);
+  for (bool displacement : {false, true}) {
+    OursConfig config;
+    config.critic_displacement = displacement;
+    OursAgent agent(kDim, config, PrimitiveConfig{});
+    std::mt19937_64 rng(1);
+    const double first = agent.update(batch, rng).critic_loss;
+    double last = first;
+    for (int i = 0; i < 300; ++i) last = agent.update(batch, rng).critic_loss;
+    EXPECT_LT(last, 0.1 * first) << (displacement ? "with" : "without") << " displacement";
+  }
 }
 
 TEST(OursAgentTest, ActionsMapToTheConfiguredBoundsAndBack) {
@@ -254,6 +258,10 @@ TEST(OursAgentTest, CheckpointOfAnotherArchitectureIsRefused) {
   wide.critic.encoder = {64, 64};
   OursAgent other(kDim, wide, PrimitiveConfig{});
   EXPECT_THROW(other.load(dir), std::runtime_error);
+  OursConfig displaced;  // critics with 9 action rows instead of 3
+  displaced.critic_displacement = true;
+  OursAgent third(kDim, displaced, PrimitiveConfig{});
+  EXPECT_THROW(third.load(dir), std::runtime_error);
 }
 
 }  // namespace

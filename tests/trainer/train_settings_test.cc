@@ -37,6 +37,7 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.critic_lr = 1e-4;
   s.agent.search_d = {0.05, 0.125};
   s.agent.search_theta = {0.3};
+  s.agent.critic_displacement = true;
   s.replay.n_step = 3;
   s.observation.ego_channels = {true, false, true, false, true};
   s.observation.ego_coverage = true;

@@ -12,9 +12,7 @@
 namespace flatslide {
 
 namespace {
-constexpr float kPi = std::numbers::pi_v<float>;
 constexpr int kActionDim = 2;  // (a_d, a_theta)
-constexpr int kCriticActionDim = 3;  // (a_d, cos theta, sin theta)
 
 // Wraps an angle in action units (theta / pi) into [-1, 1).
 float wrap_unit(float a) { return a - 2.0f * std::floor((a + 1.0f) / 2.0f); }
@@ -30,12 +28,13 @@ OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveCo
     : config_(config),
       bounds_(bounds),
       object_dim_(object_dim),
+      critic_in_(config.critic_displacement, bounds.d_min, bounds.d_max),
       actor_(object_dim, 0, kActionDim, config.actor),
       actor_target_(object_dim, 0, kActionDim, config.actor),
-      q1_(object_dim, kCriticActionDim, 1, config.critic),
-      q2_(object_dim, kCriticActionDim, 1, config.critic),
-      q1_target_(object_dim, kCriticActionDim, 1, config.critic),
-      q2_target_(object_dim, kCriticActionDim, 1, config.critic),
+      q1_(object_dim, critic_in_.rows(), 1, config.critic),
+      q2_(object_dim, critic_in_.rows(), 1, config.critic),
+      q1_target_(object_dim, critic_in_.rows(), 1, config.critic),
+      q2_target_(object_dim, critic_in_.rows(), 1, config.critic),
       actor_opt_(actor_, {config.actor_lr}),
       critic1_opt_(q1_, {config.critic_lr}),
       critic2_opt_(q2_, {config.critic_lr}) {
@@ -49,14 +48,6 @@ OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveCo
 
 nn::Mat<float> OursAgent::squash(const nn::CRef<float>& u) { return u.array().tanh().matrix(); }
 
-void OursAgent::critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const {
-  out.resize(kCriticActionDim, a.cols());
-  for (Eigen::Index j = 0; j < a.cols(); ++j) {
-    out(0, j) = a(0, j);
-    out(1, j) = std::cos(kPi * a(1, j));
-    out(2, j) = std::sin(kPi * a(1, j));
-  }
-}
 
 ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
                             std::mt19937_64& rng) {
@@ -67,7 +58,7 @@ ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
   query_ = all_columns(n);
   empty_.resize(0, n);
   nn::Mat<float> a = squash(actor_.forward(xs, offsets, query_, empty_));
-  critic_inputs(a, extra_);
+  critic_in_.build(a, xs, query_, extra_);
   const auto q = q1_.forward(xs, offsets, query_, extra_);
   std::vector<float> score(q.data(), q.data() + n);
   std::vector<int> slidable;
@@ -128,7 +119,7 @@ void OursAgent::search_around(const nn::CRef<float>& x, const std::vector<int>& 
       }
     }
   }
-  critic_inputs(cand, extra_);
+  critic_in_.build(cand, x, query_, extra_);
   const auto q1 = q1_.forward(x, offsets, query_, extra_);
   const std::vector<float> v1(q1.data(), q1.data() + count);
   const auto q2 = q2_.forward(x, offsets, query_, extra_);
@@ -170,7 +161,7 @@ void OursAgent::target_values(const AgentBatch& b, std::mt19937_64& rng,
     a(0, j) = std::clamp(a(0, j) + noise(), -1.0f, 1.0f);
     a(1, j) = wrap_unit(a(1, j) + noise());
   }
-  critic_inputs(a, extra_);
+  critic_in_.build(a, b.x_next, query_, extra_);
   const nn::Mat<float> q1 = q1_target_.forward(b.x_next, b.offsets_next, query_, extra_);
   const nn::Mat<float> q2 = q2_target_.forward(b.x_next, b.offsets_next, query_, extra_);
   y.resize(b.size());
@@ -187,7 +178,7 @@ void OursAgent::target_values(const AgentBatch& b, std::mt19937_64& rng,
 
 double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
                               UpdateStats& stats) {
-  critic_inputs(b.action, extra_);
+  critic_in_.build(b.action, b.x, b.executed, extra_);
   const Eigen::Map<const nn::Mat<float>> target(y.data(), 1, b.size());
   double loss = 0;
   SetNet* nets[2] = {&q1_, &q2_};
@@ -244,20 +235,16 @@ double OursAgent::actor_step(const AgentBatch& b, UpdateStats& stats) {
   actor_.zero_grad();
   const nn::Mat<float> u = actor_.forward(b.x, b.offsets, query_, empty_);
   const nn::Mat<float> a = squash(u);
-  critic_inputs(a, extra_);
+  critic_in_.build(a, b.x, query_, extra_);
   q1_.zero_grad();
   const nn::Mat<float> q = q1_.forward(b.x, b.offsets, query_, extra_);
   const float reg = float(config_.preact_penalty);
   double loss = -q.mean() + reg * u.squaredNorm() / count;
   grad_.setConstant(1, count, -1.0f / float(count));
   const auto d_extra = q1_.backward(grad_);
-  // Chain rule back to a: through (a_d, cos pi a_theta, sin pi a_theta).
-  nn::Mat<float> d_a(kActionDim, count);
-  for (int j = 0; j < count; ++j) {
-    const float theta = kPi * a(1, j);
-    d_a(0, j) = d_extra(0, j);
-    d_a(1, j) = kPi * (-std::sin(theta) * d_extra(1, j) + std::cos(theta) * d_extra(2, j));
-  }
+  // Chain rule back to a, through the critic's action input.
+  nn::Mat<float> d_a;
+  critic_in_.backward(a, d_extra, d_a);
   loss += clone_step(b, a, q, d_a, stats);
   // Then through tanh to u, plus the pre-activation penalty.
   nn::Mat<float> d_u(kActionDim, count);

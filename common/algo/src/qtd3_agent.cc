@@ -101,7 +101,7 @@ void QTd3Agent::targets(const AgentBatch& b, std::mt19937_64& rng, std::vector<f
     a(1, i) = td3::wrap_unit(a(1, i) + noise());
   }
   nn::Mat<float> extra;
-  td3_.critic_inputs(a, extra);
+  td3_.critic_in_.build(a, b.x_next, chosen, extra);
   const nn::Mat<float> q1 = td3_.q1_target_.forward(b.x_next, b.offsets_next, chosen, extra);
   const nn::Mat<float> q2 = td3_.q2_target_.forward(b.x_next, b.offsets_next, chosen, extra);
   for (int i = 0; i < m; ++i) {

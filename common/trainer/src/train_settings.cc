@@ -133,6 +133,7 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("seed", a.seed);
   read_offsets(r, "search_d", a.search_d);
   read_offsets(r, "search_theta", a.search_theta);
+  r.read("critic_displacement", a.critic_displacement);
   r.finish();
 }
 
@@ -273,7 +274,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  policy_delay: " << a.policy_delay << "\n  target_noise: " << d(a.target_noise)
     << "\n  target_noise_clip: " << d(a.target_noise_clip) << "\n  grad_clip: " << d(a.grad_clip)
     << "\n  seed: " << a.seed << "\n  search_d: " << offsets_text(a.search_d)
-    << "\n  search_theta: " << offsets_text(a.search_theta) << "\n";
+    << "\n  search_theta: " << offsets_text(a.search_theta)
+    << "\n  critic_displacement: " << (a.critic_displacement ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions
     << "\n  capacity_bytes: " << r.capacity_bytes << "\n  demo_fraction: " << d(r.demo_fraction)
     << "\n  n_step: " << r.n_step << "\n  gamma: " << d(r.gamma) << "\n";

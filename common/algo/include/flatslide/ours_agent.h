@@ -5,7 +5,8 @@
 // Actions. The policy emits a = (a_d, a_theta) in (-1, 1)^2 per object:
 // d = d_min + (a_d + 1) / 2 (d_max - d_min), theta = pi a_theta (table frame).
 // The critics see the action as (a_d, cos theta, sin theta), continuous
-// across theta = +-pi.
+// across theta = +-pi, optionally with the slide's displacement and the slid
+// object's edge margins after it (critic_input.h).
 // Choice of object: k* = argmax_k Q1(s, o^k, pi(s, o^k)) over the slidable
 //   objects (on the table, in reach).
 // Target (eq. 3, 6), TD3 details:
@@ -40,6 +41,7 @@
 #include <random>
 #include <vector>
 
+#include "flatslide/critic_input.h"
 #include "flatslide/nn/optim.h"
 #include "flatslide/set_net.h"
 #include "flatslide/sim_config.h"
@@ -98,6 +100,9 @@ struct OursConfig {
   // candidate (the encoders run once). Deterministic (no random draws).
   std::vector<double> search_d;
   std::vector<double> search_theta;
+  // The critics also see the slide's displacement and the slid object's
+  // edge margins after it (critic_input.h); off = the paper's (a_d, theta).
+  bool critic_displacement = false;
 };
 
 // Exploration (Algorithm 1 line 25 decays both).
@@ -148,7 +153,6 @@ class OursAgent {
  private:
   // The Q-TD3 baseline (qtd3_agent.h) reuses these networks and steps.
   friend class QTd3Agent;
-  void critic_inputs(const nn::CRef<float>& a, nn::Mat<float>& out) const;
   // a = tanh(u) for the actor's raw output u (2 x n).
   static nn::Mat<float> squash(const nn::CRef<float>& u);
   void target_values(const AgentBatch& b, std::mt19937_64& rng, std::vector<float>& y);
@@ -168,6 +172,7 @@ class OursAgent {
   OursConfig config_;
   PrimitiveConfig bounds_;
   int object_dim_;
+  CriticInput critic_in_;
   SetNet actor_, actor_target_, q1_, q2_, q1_target_, q2_target_;
   SetNetAdam actor_opt_, critic1_opt_, critic2_opt_;
   int64_t updates_ = 0;
