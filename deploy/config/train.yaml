@@ -65,6 +65,7 @@ agent:                           # the learner; TD3 settings below serve every a
   seed: 1                        # weight initialisation
   search_d: []                   # action units, ours: a_d offsets searched around each proposal at act time, scored by min(Q1, Q2) ([] and search_theta [] = off)
   search_theta: []               # action units (x pi rad), ours: a_theta offsets of that search
+  critic_displacement: false     # bool, ours and qtd3: critics also see the slide's displacement and the slid object's edge margins after it (flatslide/critic_input.h)
 
 replay:                          # train buffer B_t and demo buffer B_d
   capacity_transitions: 200000   # count, per buffer
