@@ -16,7 +16,12 @@ name=run_local_test
 source "$(dirname "$0")/lib.sh"
 # run_local.sh in the background ignores SIGINT: TERM it (it stops its
 # children), then remove whatever is left of this test's processes.
-trap 'kill -TERM "${pid[run_local]:-0}" 2>/dev/null; sleep 3; pkill -9 -f "$dir"; cleanup' EXIT
+stop_run_local() {
+  if [ -n "${pid[run_local]:-}" ]; then kill -TERM "${pid[run_local]}" 2>/dev/null; sleep 3; fi
+  pkill -9 -f "$dir/"
+  cleanup
+}
+trap stop_run_local EXIT
 cat >"$dir/cluster.yaml" <<YAML
 run_dir: "$dir/run"
 transport: {domain_id: $domain, topic_prefix: "runlocal$id"}
