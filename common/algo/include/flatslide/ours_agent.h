@@ -94,8 +94,8 @@ struct OursConfig {
   // {0, +-search_theta...} (action units; a_d clamped, a_theta wrapped) is
   // scored by min(Q1, Q2), and the best candidate replaces the proposal; k*
   // is then the argmax of that score. Why: the Q-filter of behaviour cloning
-  // finds the critic preferring a stored action to the policy's on 30-40% of
-  // samples, so the actor lags its critic; the twin minimum keeps the search
+  // finds the critic preferring a stored action to the policy's on 16-45% of
+  // a batch (runs/full7), so the actor lags its critic; the twin minimum keeps the search
   // from picking one critic's spike. Costs one critic head pass per
   // candidate (the encoders run once). Deterministic (no random draws).
   std::vector<double> search_d;
