@@ -14,7 +14,8 @@
 // and whether it falls is a product of d, theta and the object's margins
 // that the critic's MLP must otherwise learn; here the margin after the
 // push is one input. The clip of d to the reach and pusher slip are not
-// modelled (they are for the critic to learn).
+// modelled (they are for the critic to learn). Off by default: runs/full8,
+// with it on, learned like the defaults (docs/learning.md).
 #pragma once
 
 #include <vector>

@@ -98,6 +98,8 @@ struct OursConfig {
   // a batch (runs/full7), so the actor lags its critic; the twin minimum keeps the search
   // from picking one critic's spike. Costs one critic head pass per
   // candidate (the encoders run once). Deterministic (no random draws).
+  // Off by default: it raised r3 on every set of weights tried, r6 only on
+  // some (more falls on others; docs/learning.md).
   std::vector<double> search_d;
   std::vector<double> search_theta;
   // The critics also see the slide's displacement and the slid object's
