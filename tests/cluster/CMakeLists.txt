@@ -34,7 +34,7 @@ if(TARGET actor AND TARGET monitor)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(cluster_e2e PROPERTIES LABELS "faults" TIMEOUT 300)
   # deploy/run_local.sh: its own copy of the settings survives an edit and a
-  # restart (about 40 s).
+  # restart (about 20 s).
   add_test(NAME cluster_run_local
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_local_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(cluster_run_local PROPERTIES LABELS "faults" TIMEOUT 300)

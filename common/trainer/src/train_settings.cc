@@ -167,16 +167,20 @@ void section(MapReader& r, std::string_view key, void (*read)(const YamlNode&, T
   if (auto n = r.get(key)) read(*n, out);
 }
 
-std::string widths(const std::vector<int>& w) {
+// "[a, b, ...]" of a list, each element written by `text`.
+template <class T, class Text>
+std::string list_text(const std::vector<T>& v, Text text) {
   std::string s = "[";
-  for (size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + std::to_string(w[i]);
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + text(v[i]);
   return s + "]";
 }
 
+std::string widths(const std::vector<int>& w) {
+  return list_text(w, [](int x) { return std::to_string(x); });
+}
+
 std::string offsets_text(const std::vector<double>& offsets) {
-  std::string o = "[";
-  for (size_t i = 0; i < offsets.size(); ++i) o += (i ? ", " : "") + format_double(offsets[i]);
-  return o + "]";
+  return list_text(offsets, [](double x) { return format_double(x); });
 }
 
 std::string flags(const std::vector<bool>& f) {

@@ -37,6 +37,7 @@ class CriticInput {
   void backward(const nn::CRef<float>& a, const nn::CRef<float>& d_out, nn::Mat<float>& d_a) const;
 
  private:
+  float distance_dm(float a_d) const;  // the slide's d, decimetres
   bool displacement_;
   double d_min_, d_max_;
 };
