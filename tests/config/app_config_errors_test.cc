@@ -30,6 +30,8 @@ TEST(AppConfigErrors, OutOfRangeNamesFileLineKeyAndRange) {
 TEST(AppConfigErrors, OpenRangeEndRejectsTheEndItself) {
   EXPECT_EQ(error_for("primitive:\n  d_max: 0\n"),
             "deploy/config/default.yaml:2: primitive.d_max: 0 is out of range (0.0, 0.3]");
+  EXPECT_EQ(error_for("primitive:\n  edge_margin: 0.2\n"),
+            "deploy/config/default.yaml:2: primitive.edge_margin: 0.2 is out of range [0.0, 0.1]");
   expect_contains(error_for("task:\n  min_overhang_fraction: 0.0\n"),
                   {":2:", "task.min_overhang_fraction", "(0.0, 0.6]"});
 }

@@ -38,12 +38,25 @@ TEST(SlideEnvTest, SlidingTheTargetOverTheEdgeSucceedsWithZeroReward) {
 }
 
 TEST(SlideEnvTest, PushingAnObjectOffTheTableEndsTheEpisodeAsFell) {
-  SlideEnv env(EnvConfig{});
+  EnvConfig config;
+  config.sim.primitive.keep_on_table = false;
+  SlideEnv env(config);
   env.reset(target_near_x_max());
   const StepResult r = env.step(SlideAction{0, 0.12, 0.0});
   EXPECT_EQ(r.end, EpisodeEnd::kFell);
   EXPECT_TRUE(r.states[0].fell);
   EXPECT_EQ(r.reward.sparse, -1.0);
+}
+
+// With the table guard (the default) the same 12 cm push stops the pad 6 mm
+// inside the edge: the target stays, overhangs by about 40% and is graspable.
+TEST(SlideEnvTest, TheTableGuardTurnsTheSamePushIntoASuccess) {
+  SlideEnv env(EnvConfig{});
+  env.reset(target_near_x_max());
+  const StepResult r = env.step(SlideAction{0, 0.12, 0.0});
+  EXPECT_TRUE(r.primitive.table_clipped);
+  EXPECT_FALSE(r.states[0].fell);
+  EXPECT_EQ(r.end, EpisodeEnd::kSuccess);
 }
 
 TEST(SlideEnvTest, EpisodeEndsAtTheStepLimitAndRefusesMoreSteps) {

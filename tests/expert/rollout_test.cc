@@ -24,9 +24,11 @@ class ScriptedSlides : public Policy {
   size_t next_ = 0;
 };
 
-EpisodeTally tally(const Scene& scene, std::vector<SlideAction> slides, int max_steps = 15) {
+EpisodeTally tally(const Scene& scene, std::vector<SlideAction> slides, int max_steps = 15,
+                   bool table_guard = true) {
   EnvConfig config;
   config.task.max_steps = max_steps;
+  config.sim.primitive.keep_on_table = table_guard;
   SlideEnv env(config);
   ScriptedSlides policy(std::move(slides));
   return run_episodes(env, policy, {scene}, /*first_seed=*/1);
@@ -34,7 +36,8 @@ EpisodeTally tally(const Scene& scene, std::vector<SlideAction> slides, int max_
 
 // The target 4 cm from x_max slid 12 cm toward it: it falls itself.
 TEST(RolloutTallyTest, ASlidTargetThatFallsCountsAsPushedAndTarget) {
-  const EpisodeTally t = tally(testing::target_near_edge(), {{0, 0.12, 0.0}});
+  const EpisodeTally t =
+      tally(testing::target_near_edge(), {{0, 0.12, 0.0}}, 15, /*table_guard=*/false);
   EXPECT_EQ(t.episodes, 1);
   EXPECT_EQ(t.falls, 1);
   EXPECT_EQ(t.falls_pushed, 1);

@@ -35,12 +35,20 @@ TEST_P(ShapeFollowsPusher, ObjectEndsWithinFewMillimetresOfThePadPath) {
 INSTANTIATE_TEST_SUITE_P(AllShapes, ShapeFollowsPusher, ::testing::ValuesIn(kAllShapeKinds),
                          [](const auto& info) { return std::string(shape_name(info.param)); });
 
+// The physics of falling, without the table guard that would stop the pad
+// short of the edge.
+SimConfig unguarded() {
+  SimConfig c;
+  c.primitive.keep_on_table = false;
+  return c;
+}
+
 // Slides an object along +x so its centroid ends `end_offset` metres from
 // the x_max edge (positive: past the edge) and returns its final state.
 ObjectState slide_to_edge(ShapeKind kind, double end_offset) {
   const TableSpec table;
   const double start_x = table.size_x / 2 - 0.10;
-  Simulator sim(SimConfig{}, one_object_scene(kind, start_x, 0.0));
+  Simulator sim(unguarded(), one_object_scene(kind, start_x, 0.0));
   const double x0 = sim.object_states()[0].pose.x;
   sim.slide({0, table.size_x / 2 + end_offset - x0, 0.0});
   return sim.object_states()[0];
@@ -69,7 +77,7 @@ TEST(FallTest, CentreOfMassDecidesAtEveryYaw) {
   for (ShapeKind kind : kAllShapeKinds) {
     for (double yaw : {0.4, 1.0, 1.6, 2.6}) {
       for (double offset : {-0.004, 0.004}) {  // m, planned centroid end past x_max
-        Simulator sim(SimConfig{}, one_object_scene(kind, edge - 0.10, 0.0, yaw));
+        Simulator sim(unguarded(), one_object_scene(kind, edge - 0.10, 0.0, yaw));
         const double x0 = sim.object_states()[0].pose.x;
         sim.slide({0, edge + offset - x0, 0.0});
         EXPECT_EQ(sim.object_states()[0].fell, offset > 0)
@@ -78,6 +86,67 @@ TEST(FallTest, CentreOfMassDecidesAtEveryYaw) {
       }
     }
   }
+}
+
+// The table guard: a 15 cm slide at the x_max edge, started 10 cm inside,
+// ends its pad path edge_margin inside the edge, and the object (which lags
+// the pad by 1-2 mm) stays on the table at every shape.
+TEST(TableGuardTest, ASlideAtAnEdgeStopsEdgeMarginInside) {
+  const SimConfig config;
+  ASSERT_TRUE(config.primitive.keep_on_table);
+  const double edge = TableSpec{}.size_x / 2, margin = config.primitive.edge_margin;
+  for (ShapeKind kind : kAllShapeKinds) {
+    Simulator sim(config, one_object_scene(kind, edge - 0.10, 0.0));
+    const double x0 = sim.object_states()[0].pose.x;
+    const PrimitiveReport r = sim.slide({0, 0.15, 0.0});
+    ASSERT_TRUE(r.executed) << shape_name(kind);
+    EXPECT_TRUE(r.clipped && r.table_clipped);
+    EXPECT_NEAR(r.path_end.x, edge - margin, 1e-12);
+    EXPECT_NEAR(r.executed_distance, edge - margin - x0, 1e-12);
+    const ObjectState after = sim.object_states()[0];
+    EXPECT_FALSE(after.fell) << shape_name(kind);
+    EXPECT_LE(after.pose.x, edge - margin + 0.001) << shape_name(kind);
+    EXPECT_GE(after.pose.x, edge - margin - 0.004) << shape_name(kind);
+  }
+}
+
+// Toward a corner the nearer line decides; away from every edge nothing is
+// clipped; a start already within the margin moving outward drags 0 m.
+TEST(TableGuardTest, TheNearestLineInTheDirectionDecides) {
+  const SimConfig config;
+  const TableSpec table;
+  const double margin = config.primitive.edge_margin;
+  Simulator corner(config, one_object_scene(ShapeKind::kRectangle, 0.12, 0.08));
+  const double x0 = corner.object_states()[0].pose.x, y0 = corner.object_states()[0].pose.y;
+  const PrimitiveReport c = corner.slide({0, 0.15, kPi / 4});
+  ASSERT_TRUE(c.executed);
+  const double room = std::min(table.size_x / 2 - x0, table.size_y / 2 - y0) - margin;
+  EXPECT_NEAR(c.executed_distance, room * std::sqrt(2.0), 1e-12);
+  EXPECT_TRUE(c.table_clipped);
+
+  Simulator away(config, one_object_scene(ShapeKind::kRectangle, 0.12, 0.0));
+  const PrimitiveReport a = away.slide({0, 0.10, kPi});
+  EXPECT_FALSE(a.clipped);
+  EXPECT_NEAR(a.executed_distance, 0.10, 1e-12);
+
+  Simulator at_edge(config, one_object_scene(ShapeKind::kRectangle, table.size_x / 2 - margin / 2,
+                                             0.0));
+  const PrimitiveReport z = at_edge.slide({0, 0.05, 0.0});
+  ASSERT_TRUE(z.executed);
+  EXPECT_EQ(z.executed_distance, 0.0);
+  EXPECT_TRUE(z.table_clipped);
+  EXPECT_FALSE(at_edge.object_states()[0].fell);
+}
+
+// The guard bounds the pad, so a press-and-drag is guarded the same way.
+TEST(TableGuardTest, PressAndDragIsGuardedToo) {
+  const SimConfig config;
+  Simulator sim(config, one_object_scene(ShapeKind::kRectangle, 0.12, 0.0));
+  const PrimitiveReport r = sim.press_and_drag({{0.13, 0.0}, 0.15, 0.0});
+  ASSERT_TRUE(r.executed);
+  EXPECT_TRUE(r.table_clipped);
+  EXPECT_NEAR(r.path_end.x, TableSpec{}.size_x / 2 - config.primitive.edge_margin, 1e-12);
+  EXPECT_FALSE(sim.object_states()[0].fell);
 }
 
 TEST(ReachTest, PressPointOutOfReachIsRejectedAndChangesNothing) {

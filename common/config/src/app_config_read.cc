@@ -71,6 +71,8 @@ void read_primitive(const YamlNode& node, PrimitiveConfig& c) {
   MapReader r(node);
   r.read("d_min", c.d_min, closed(0, 0.3));                     // m
   r.read("d_max", c.d_max, open_closed(0, 0.3));                // m
+  r.read("keep_on_table", c.keep_on_table);
+  r.read("edge_margin", c.edge_margin, closed(0, 0.1));         // m
   r.finish();
 }
 

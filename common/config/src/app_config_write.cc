@@ -81,6 +81,8 @@ void write_primitive(YAML::Emitter& out, const PrimitiveConfig& c) {
   begin(out, "primitive");
   put(out, "d_min", c.d_min);
   put(out, "d_max", c.d_max);
+  put(out, "keep_on_table", c.keep_on_table);
+  put(out, "edge_margin", c.edge_margin);
   out << YAML::EndMap;
 }
 

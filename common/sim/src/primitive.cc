@@ -2,6 +2,7 @@
 #include <array>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "sim_impl.h"
@@ -139,7 +140,22 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
                     s.warning_count(mjWARN_BADQPOS) > before[mjWARN_BADQPOS];
 }
 
-// Bounds the distance and clips it so the whole path stays in reach.
+// Largest t >= 0 with start + t dir at least `margin` inside every edge of
+// `table` that the direction approaches (0 when start is already closer).
+static double table_guard_limit(const Rect& table, double margin, Vec2 start, Vec2 dir) {
+  double t = std::numeric_limits<double>::infinity();
+  const auto bound = [&](double room, double speed) {  // room: m to the line; speed: dir toward it
+    if (speed > 1e-12) t = std::min(t, std::max(0.0, room - margin) / speed);
+  };
+  bound(start.x - table.x_min, -dir.x);
+  bound(table.x_max - start.x, dir.x);
+  bound(start.y - table.y_min, -dir.y);
+  bound(table.y_max - start.y, dir.y);
+  return t;
+}
+
+// Bounds the distance and clips it so the whole path stays in reach (and,
+// with the table guard, on the table).
 // Returns false (with the reason) when the start itself is out of reach.
 static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, double angle,
                       PrimitiveReport& report) {
@@ -159,6 +175,14 @@ static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, dou
   if (d > t_max) {
     d = t_max;
     report.clipped = true;
+  }
+  if (pc.keep_on_table) {
+    const double t_table = table_guard_limit(s.scene.table.rect(), pc.edge_margin, start, dir);
+    if (d > t_table) {
+      d = t_table;
+      report.clipped = true;
+      report.table_clipped = true;
+    }
   }
   report.executed_distance = d;
   report.path_start = start;

@@ -49,6 +49,12 @@ struct WorkspaceConfig {
 struct PrimitiveConfig {
   double d_min = 0.01;              // m (0.01: no zero-length slides, docs/learning.md)
   double d_max = 0.15;              // m
+  // The table guard: a drag is shortened so the pad's path ends at least
+  // edge_margin inside every table edge (the pad presses a slid object at
+  // its centroid, so no slide carries a centroid off the table by itself).
+  // Objects it shoves are not guarded. docs/simulation.md, "Table guard".
+  bool keep_on_table = true;
+  double edge_margin = 0.006;       // m, from each table edge, inward
 };
 
 struct SimConfig {

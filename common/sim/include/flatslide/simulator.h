@@ -40,7 +40,8 @@ struct PrimitiveReport {
   bool executed = false;         // false: rejected, the scene is unchanged
   std::string rejected_reason;   // why, when not executed
   double executed_distance = 0;  // m, after bounds and reach clipping
-  bool clipped = false;          // distance was shortened to stay in reach
+  bool clipped = false;          // distance was shortened (reach or table guard)
+  bool table_clipped = false;    // by the table guard (PrimitiveConfig::keep_on_table)
   Vec2 path_start;               // m, pad path on the table, table frame
   Vec2 path_end;
   int pressed_object = -1;       // object under the pad, -1 for none
@@ -83,7 +84,8 @@ class Simulator {
 
   // Runs the whole primitive: approach (kinematic, above the clutter), press,
   // drag, lift, settle. Distance is clamped to [d_min, d_max] and shortened so
-  // the pad path stays within the usable reach; a start out of reach, a
+  // the pad path stays within the usable reach and, with the table guard,
+  // ends edge_margin inside the table (possibly 0 m); a start out of reach, a
   // fallen or invalid object, or a non-finite argument is rejected.
   PrimitiveReport slide(const SlideAction& action);
   PrimitiveReport press_and_drag(const PressAction& action);
