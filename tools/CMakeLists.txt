@@ -62,3 +62,18 @@ if(TARGET flatslide_cluster)
   target_link_libraries(record_demos PRIVATE flatslide_cluster Threads::Threads flatslide_warnings)
   flatslide_help_test(record_demos)
 endif()
+# fall_anatomy: how a trained agent's episodes end, and where its target slides aimed.
+if(TARGET flatslide_algo)
+  add_executable(fall_anatomy fall_anatomy.cc)
+  target_link_libraries(fall_anatomy PRIVATE flatslide_trainer flatslide_algo flatslide_config
+    flatslide_warnings)
+  flatslide_help_test(fall_anatomy)
+endif()
+
+# guard_probe: each target of a suite slid d_max straight at each graspable edge.
+if(TARGET flatslide_env)
+  add_executable(guard_probe guard_probe.cc)
+  target_link_libraries(guard_probe PRIVATE flatslide_env flatslide_scenegen flatslide_config
+    flatslide_warnings)
+  flatslide_help_test(guard_probe)
+endif()
