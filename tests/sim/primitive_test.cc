@@ -149,6 +149,25 @@ TEST(TableGuardTest, PressAndDragIsGuardedToo) {
   EXPECT_FALSE(sim.object_states()[0].fell);
 }
 
+// With guard_shoved, a target pushed at x_max through an obstacle in its
+// path stops when the obstacle's centroid reaches the margin: nothing falls.
+// Without it (the table guard alone) the obstacle is shoved off.
+TEST(TableGuardTest, GuardShovedKeepsAnObstacleInThePathOnTheTable) {
+  Scene s;
+  s.objects.push_back(testing::make_object(ShapeKind::kRectangle, 0.06, 0.0, 0, true, 0.05, 0.05));
+  s.objects.push_back(testing::make_object(ShapeKind::kRectangle, 0.125, 0.0, 0, false, 0.05, 0.05));
+  for (bool shoved : {false, true}) {
+    SimConfig config;
+    config.primitive.guard_shoved = shoved;
+    Simulator sim(config, s);
+    const PrimitiveReport r = sim.slide({0, 0.15, 0.0});
+    ASSERT_TRUE(r.executed);
+    EXPECT_EQ(r.shove_clipped, shoved);
+    EXPECT_EQ(sim.object_states()[1].fell, !shoved) << "guard_shoved " << shoved;
+    EXPECT_FALSE(sim.object_states()[0].fell);
+  }
+}
+
 TEST(ReachTest, PressPointOutOfReachIsRejectedAndChangesNothing) {
   SimConfig config;
   config.workspace.robot_base = {0.0, -0.7};  // far away: nothing in reach

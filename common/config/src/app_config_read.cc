@@ -73,6 +73,7 @@ void read_primitive(const YamlNode& node, PrimitiveConfig& c) {
   r.read("d_max", c.d_max, open_closed(0, 0.3));                // m
   r.read("keep_on_table", c.keep_on_table);
   r.read("edge_margin", c.edge_margin, closed(0, 0.1));         // m
+  r.read("guard_shoved", c.guard_shoved);
   r.finish();
 }
 

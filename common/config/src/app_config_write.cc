@@ -83,6 +83,7 @@ void write_primitive(YAML::Emitter& out, const PrimitiveConfig& c) {
   put(out, "d_max", c.d_max);
   put(out, "keep_on_table", c.keep_on_table);
   put(out, "edge_margin", c.edge_margin);
+  put(out, "guard_shoved", c.guard_shoved);
   out << YAML::EndMap;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "flatslide/table_guard.h"
 #include "sim_impl.h"
 
 namespace flatslide {
@@ -140,20 +141,6 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
                     s.warning_count(mjWARN_BADQPOS) > before[mjWARN_BADQPOS];
 }
 
-// Largest t >= 0 with start + t dir at least `margin` inside every edge of
-// `table` that the direction approaches (0 when start is already closer).
-static double table_guard_limit(const Rect& table, double margin, Vec2 start, Vec2 dir) {
-  double t = std::numeric_limits<double>::infinity();
-  const auto bound = [&](double room, double speed) {  // room: m to the line; speed: dir toward it
-    if (speed > 1e-12) t = std::min(t, std::max(0.0, room - margin) / speed);
-  };
-  bound(start.x - table.x_min, -dir.x);
-  bound(table.x_max - start.x, dir.x);
-  bound(start.y - table.y_min, -dir.y);
-  bound(table.y_max - start.y, dir.y);
-  return t;
-}
-
 // Bounds the distance and clips it so the whole path stays in reach (and,
 // with the table guard, on the table).
 // Returns false (with the reason) when the start itself is out of reach.
@@ -177,7 +164,7 @@ static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, dou
     report.clipped = true;
   }
   if (pc.keep_on_table) {
-    const double t_table = table_guard_limit(s.scene.table.rect(), pc.edge_margin, start, dir);
+    const double t_table = table_room(s.scene.table.rect(), pc.edge_margin, start, dir);
     if (d > t_table) {
       d = t_table;
       report.clipped = true;
@@ -188,6 +175,37 @@ static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, dou
   report.path_start = start;
   report.path_end = start + d * dir;
   return true;
+}
+
+// m: footprints this close count as touching in the shove model.
+constexpr double kShoveSlack = 0.002;
+
+// With PrimitiveConfig::guard_shoved, shortens the planned drag of object
+// `mover` so that no object the shove model (flatslide/table_guard.h) moves
+// ends with its centroid within edge_margin of an edge it approaches.
+static void guard_shoved(const Simulator::Impl& s, int mover, Vec2 dir, PrimitiveReport& report) {
+  const PrimitiveConfig& pc = s.config.primitive;
+  if (!pc.keep_on_table || !pc.guard_shoved) return;
+  std::vector<Polygon> footprints;
+  std::vector<Vec2> centroids;
+  std::vector<int> index;  // into the scene
+  for (int i = 0; i < static_cast<int>(s.scene.objects.size()); ++i) {
+    if (s.frozen[i] || (i != mover && s.object_state(i).fell)) continue;
+    if (i == mover) index.insert(index.begin(), i); else index.push_back(i);
+  }
+  for (int i : index) {
+    footprints.push_back(s.current_footprint(i));
+    const Pose2 p = s.object_state(i).pose;
+    centroids.push_back({p.x, p.y});
+  }
+  const double d = guarded_distance(footprints, centroids, /*mover=*/0, dir,
+                                    report.executed_distance, s.scene.table.rect(),
+                                    pc.edge_margin, kShoveSlack);
+  if (d < report.executed_distance) {
+    report.executed_distance = d;
+    report.path_end = report.path_start + d * dir;
+    report.clipped = report.table_clipped = report.shove_clipped = true;
+  }
 }
 
 PrimitiveReport Simulator::slide(const SlideAction& a) {
@@ -209,6 +227,7 @@ PrimitiveReport Simulator::slide(const SlideAction& a) {
   if (!plan_path(s, {st.pose.x, st.pose.y}, a.distance, a.angle, report)) return report;
   report.pressed_object = a.object;
   const Vec2 dir{std::cos(a.angle), std::sin(a.angle)};
+  guard_shoved(s, a.object, dir, report);
   run_phases(s, report.path_start, dir, st.z + s.slots[a.object].half_thickness, report);
   report.executed = true;
   return report;
@@ -235,6 +254,7 @@ PrimitiveReport Simulator::press_and_drag(const PressAction& a) {
     }
   }
   const Vec2 dir{std::cos(a.angle), std::sin(a.angle)};
+  if (report.pressed_object >= 0) guard_shoved(s, report.pressed_object, dir, report);
   run_phases(s, report.path_start, dir, top, report);
   report.executed = true;
   return report;

@@ -52,9 +52,12 @@ struct PrimitiveConfig {
   // The table guard: a drag is shortened so the pad's path ends at least
   // edge_margin inside every table edge (the pad presses a slid object at
   // its centroid, so no slide carries a centroid off the table by itself).
-  // Objects it shoves are not guarded. docs/simulation.md, "Table guard".
+  // docs/simulation.md, "Table guard".
   bool keep_on_table = true;
   double edge_margin = 0.006;       // m, from each table edge, inward
+  // With keep_on_table, also guard the objects the slid one shoves, as a
+  // straight-push model predicts them (flatslide/table_guard.h).
+  bool guard_shoved = false;
 };
 
 struct SimConfig {

@@ -42,6 +42,7 @@ struct PrimitiveReport {
   double executed_distance = 0;  // m, after bounds and reach clipping
   bool clipped = false;          // distance was shortened (reach or table guard)
   bool table_clipped = false;    // by the table guard (PrimitiveConfig::keep_on_table)
+  bool shove_clipped = false;    // by its shove model (PrimitiveConfig::guard_shoved)
   Vec2 path_start;               // m, pad path on the table, table frame
   Vec2 path_end;
   int pressed_object = -1;       // object under the pad, -1 for none
