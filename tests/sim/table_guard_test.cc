@@ -54,6 +54,15 @@ TEST(TableGuardGeometryTest, ShovesPropagateAlongAChain) {
   EXPECT_NEAR(t[2], 0.04, 1e-12);
 }
 
+TEST(TableGuardGeometryTest, AGrazeBelowTheMinimumOverlapIsNoShove) {
+  // Offset 3.5 cm across a 4 cm square: they overlap by 5 mm across x.
+  const std::vector<Polygon> f = {square(0, 0), square(0.06, 0.035)};
+  EXPECT_NEAR(across_overlap(f[0], f[1], {1, 0}), 0.005, 1e-12);
+  EXPECT_NEAR(across_overlap(square(0, 0), square(0, 0.10), {1, 0}), -0.06, 1e-12);
+  EXPECT_NEAR(shove_start(f, 0, {1, 0}, 0, /*min_overlap=*/0.004)[1], 0.02, 1e-12);
+  EXPECT_EQ(shove_start(f, 0, {1, 0}, 0, /*min_overlap=*/0.01)[1], kInf);
+}
+
 TEST(TableGuardGeometryTest, GuardedDistanceStopsWhenTheFrontObjectReachesTheMargin) {
   // Mover centred at x = 0.02, obstacle centred at 0.10 (face gap 4 cm):
   // the obstacle starts at travel 0.04 and may move 0.20 - 0.006 - 0.10.

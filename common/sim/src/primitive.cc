@@ -179,6 +179,12 @@ static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, dou
 
 // m: footprints this close count as touching in the shove model.
 constexpr double kShoveSlack = 0.002;
+// m: a drag overlapping an object across its direction by less only grazes
+// it (deflects it sideways) in the shove model. 1 cm: the scripted expert
+// on 50 episodes of c6 / c9 with guard_shoved took 4.80 / 8.90 actions at 0
+// and 4.44 / 8.20 at 1 cm (3.96 / 8.04 at 2 cm); runs/full9's weights were
+// the same at 0 and 1 cm (r9 50 / 48, c3 82 / 81, c6 49 / 48%).
+constexpr double kShoveMinOverlap = 0.01;
 
 // With PrimitiveConfig::guard_shoved, shortens the planned drag of object
 // `mover` so that no object the shove model (flatslide/table_guard.h) moves
@@ -200,7 +206,7 @@ static void guard_shoved(const Simulator::Impl& s, int mover, Vec2 dir, Primitiv
   }
   const double d = guarded_distance(footprints, centroids, /*mover=*/0, dir,
                                     report.executed_distance, s.scene.table.rect(),
-                                    pc.edge_margin, kShoveSlack);
+                                    pc.edge_margin, kShoveSlack, kShoveMinOverlap);
   if (d < report.executed_distance) {
     report.executed_distance = d;
     report.path_end = report.path_start + d * dir;

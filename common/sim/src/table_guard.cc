@@ -54,8 +54,20 @@ double contact_distance(const Polygon& moving, const Polygon& still, Vec2 dir) {
   return lo <= hi ? lo : kInf;
 }
 
+double across_overlap(const Polygon& a, const Polygon& b, Vec2 dir) {
+  const Vec2 across{-dir.y, dir.x};
+  const auto extent = [&](const Polygon& p, double& lo, double& hi) {
+    lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec2& v : p) lo = std::min(lo, dot(v, across)), hi = std::max(hi, dot(v, across));
+  };
+  double alo, ahi, blo, bhi;
+  extent(a, alo, ahi);
+  extent(b, blo, bhi);
+  return std::min(ahi, bhi) - std::max(alo, blo);
+}
+
 std::vector<double> shove_start(const std::vector<Polygon>& footprints, int mover, Vec2 dir,
-                                double slack) {
+                                double slack, double min_overlap) {
   const size_t n = footprints.size();
   std::vector<double> start(n, kInf);
   std::vector<bool> done(n, false);
@@ -68,7 +80,7 @@ std::vector<double> shove_start(const std::vector<Polygon>& footprints, int move
     if (m == n) break;
     done[m] = true;
     for (size_t j = 0; j < n; ++j) {
-      if (done[j]) continue;
+      if (done[j] || across_overlap(footprints[m], footprints[j], dir) < min_overlap) continue;
       const double t = contact_distance(footprints[m], footprints[j], dir);
       if (t < kInf) start[j] = std::min(start[j], start[m] + std::max(0.0, t - slack));
     }
@@ -78,8 +90,8 @@ std::vector<double> shove_start(const std::vector<Polygon>& footprints, int move
 
 double guarded_distance(const std::vector<Polygon>& footprints, const std::vector<Vec2>& centroids,
                         int mover, Vec2 dir, double distance, const Rect& table, double margin,
-                        double slack) {
-  const std::vector<double> start = shove_start(footprints, mover, dir, slack);
+                        double slack, double min_overlap) {
+  const std::vector<double> start = shove_start(footprints, mover, dir, slack, min_overlap);
   double d = distance;
   for (size_t i = 0; i < start.size(); ++i) {
     if (start[i] < d) d = std::min(d, start[i] + table_room(table, margin, centroids[i], dir));

@@ -19,19 +19,25 @@ double table_room(const Rect& table, double margin, Vec2 p, Vec2 dir);
 // +infinity if it never does). Both counter-clockwise.
 double contact_distance(const Polygon& moving, const Polygon& still, Vec2 dir);
 
+// m, how far the two footprints' extents across unit `dir` overlap
+// (negative: the gap between them). A drag along dir can only graze an
+// object it overlaps by little; a graze deflects it instead of pushing it.
+double across_overlap(const Polygon& a, const Polygon& b, Vec2 dir);
+
 // The shove model: object `mover` is dragged along dir; an object starts
 // moving with the first object that reaches it (contact_distance less
-// `slack`, m, so near misses count as hits) and then moves exactly along
-// dir, as does everything it reaches in turn. Returns, per object, the
-// mover's travel at which it starts moving (+infinity: never; 0 for mover).
+// `slack`, m, so near misses count as hits) across at least `min_overlap`
+// (m, across_overlap) and then moves exactly along dir, as does everything
+// it reaches in turn. Returns, per object, the mover's travel at which it
+// starts moving (+infinity: never; 0 for mover).
 std::vector<double> shove_start(const std::vector<Polygon>& footprints, int mover, Vec2 dir,
-                                double slack);
+                                double slack, double min_overlap = 0);
 
 // The longest drag (at most `distance`) after which every object the shove
 // model moves keeps its centroid `margin` inside every edge it approaches.
 // centroids[i] belongs to footprints[i].
 double guarded_distance(const std::vector<Polygon>& footprints, const std::vector<Vec2>& centroids,
                         int mover, Vec2 dir, double distance, const Rect& table, double margin,
-                        double slack);
+                        double slack, double min_overlap = 0);
 
 }  // namespace flatslide
