@@ -2,7 +2,6 @@
 #include <array>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "flatslide/table_guard.h"
@@ -192,17 +191,17 @@ constexpr double kShoveMinOverlap = 0.01;
 static void guard_shoved(const Simulator::Impl& s, int mover, Vec2 dir, PrimitiveReport& report) {
   const PrimitiveConfig& pc = s.config.primitive;
   if (!pc.keep_on_table || !pc.guard_shoved) return;
+  // The mover first, then every other object still on the table.
   std::vector<Polygon> footprints;
   std::vector<Vec2> centroids;
-  std::vector<int> index;  // into the scene
-  for (int i = 0; i < static_cast<int>(s.scene.objects.size()); ++i) {
-    if (s.frozen[i] || (i != mover && s.object_state(i).fell)) continue;
-    if (i == mover) index.insert(index.begin(), i); else index.push_back(i);
-  }
-  for (int i : index) {
+  const auto add = [&](int i) {
     footprints.push_back(s.current_footprint(i));
-    const Pose2 p = s.object_state(i).pose;
+    const Pose2 p = s.object_state(i).pose;  // centroid, table frame
     centroids.push_back({p.x, p.y});
+  };
+  add(mover);
+  for (int i = 0; i < static_cast<int>(s.scene.objects.size()); ++i) {
+    if (i != mover && !s.frozen[i] && !s.object_state(i).fell) add(i);
   }
   const double d = guarded_distance(footprints, centroids, /*mover=*/0, dir,
                                     report.executed_distance, s.scene.table.rect(),
