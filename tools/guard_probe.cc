@@ -87,12 +87,11 @@ int run(const Args& a) {
         if (!scene.objects[k].target) continue;
         env.reset(scene);
         if (env.done()) continue;
-        const Pose2 p0 = env.states()[k].pose;
         const StepResult r = env.step(SlideAction{int(k), p.d_max, std::atan2(n.y, n.x)});
         ++counts[outcome(r, k)];
         if (r.status.any_fell || !r.primitive.executed) continue;
         const Pose2 p1 = r.states[k].pose;
-        lag_sum += dot(r.primitive.path_end - Vec2{p0.x, p0.y}, n) - dot(Vec2{p1.x - p0.x, p1.y - p0.y}, n);
+        lag_sum += dot(r.primitive.path_end - Vec2{p1.x, p1.y}, n);  // pad end ahead of the centroid
         ++lags;
       }
     }
@@ -100,7 +99,9 @@ int run(const Args& a) {
   std::printf("guard %s, edge_margin %.4f m, suite %s\n", p.keep_on_table ? "on" : "off",
               p.edge_margin, a.suite.c_str());
   for (const auto& [what, n] : counts) std::printf("%4d  %s\n", n, what.c_str());
-  if (lags > 0) std::printf("mean lag behind the pad along the slide: %.2f mm\n", 1000 * lag_sum / lags);
+  if (lags > 0) {
+    std::printf("mean lag behind the pad along the slide: %.2f mm\n", 1000 * lag_sum / lags);
+  }
   return 0;
 }
 
