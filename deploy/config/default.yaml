@@ -41,7 +41,7 @@ primitive:                     # bounds of the sliding primitive (k, d, theta)
   d_max: 0.15                  # m, longest drag distance
   keep_on_table: true          # bool, table guard: a drag ends edge_margin inside every table edge (docs/simulation.md)
   edge_margin: 0.006           # m, the guard's distance of the pad path's end from each edge
-  guard_shoved: false          # bool, the guard also keeps the objects a slide shoves on the table (straight-push model)
+  guard_shoved: true           # bool, the guard also keeps the objects a slide shoves on the table (straight-push model)
 
 task:                          # success judgement
   min_overhang_fraction: 0.2   # fraction of footprint area beyond a graspable edge for a grasp

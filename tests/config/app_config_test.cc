@@ -88,7 +88,7 @@ AppConfig perturbed() {
   PusherConfig& u = c.sim.pusher;
   u = {0.025, 0.012, 7.5, 0.12, 1.5, 2500, 60, 0.1, 0.001, 0.04, 0.05, 2.0};
   c.sim.workspace = {{0.01, -0.2500000000000001}, 0.55, 0.03, {-0.3, 0.3, -0.25, 0.26}};
-  c.sim.primitive = {0.02, 0.2 / 3, false, 0.0125, true};
+  c.sim.primitive = {0.02, 0.2 / 3, false, 0.0125, false};
   c.task = {0.3, 0.015, 20};
   c.reward = {false, false, 0.5, 3.0, 2.0, 0.4};
   c.table.size_x = 0.45;

@@ -25,10 +25,11 @@ class ScriptedSlides : public Policy {
 };
 
 EpisodeTally tally(const Scene& scene, std::vector<SlideAction> slides, int max_steps = 15,
-                   bool table_guard = true) {
+                   bool table_guard = true, bool shove_guard = true) {
   EnvConfig config;
   config.task.max_steps = max_steps;
   config.sim.primitive.keep_on_table = table_guard;
+  config.sim.primitive.guard_shoved = shove_guard;
   SlideEnv env(config);
   ScriptedSlides policy(std::move(slides));
   return run_episodes(env, policy, {scene}, /*first_seed=*/1);
@@ -46,12 +47,14 @@ TEST(RolloutTallyTest, ASlidTargetThatFallsCountsAsPushedAndTarget) {
 }
 
 // The target shoves an obstacle lying between it and x_max over the edge and
-// stays on the table itself.
+// stays on the table itself (the shove guard, which would stop that slide
+// short, is off).
 TEST(RolloutTallyTest, AnObstacleKnockedOffCountsAsNeitherPushedNorTarget) {
   Scene s;
   s.objects.push_back(testing::rectangle(/*x=*/0.10, /*y=*/0.0, 0.05, 0.05, /*target=*/true));
   s.objects.push_back(testing::rectangle(/*x=*/0.165, /*y=*/0.0, 0.05, 0.05, /*target=*/false));
-  const EpisodeTally t = tally(s, {{0, 0.06, 0.0}});
+  const EpisodeTally t = tally(s, {{0, 0.06, 0.0}}, 15, /*table_guard=*/true,
+                               /*shove_guard=*/false);
   EXPECT_EQ(t.falls, 1);
   EXPECT_EQ(t.falls_pushed, 0);
   EXPECT_EQ(t.falls_target, 0);

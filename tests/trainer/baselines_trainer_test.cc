@@ -58,7 +58,9 @@ TEST_P(AlgorithmRunTest, ShortRunTrainsWithFiniteLosses) {
                            ObservationConfig{}, ReplayConfig{});
   const EvalResult r = trainer.run();
   EXPECT_EQ(r.episodes, 2);
-  EXPECT_GE(trainer.learner().updates(), 200 - 40);
+  // One update per step once the buffer holds the 40 warm-up transitions;
+  // the buffer lags the steps by the n-step window's pending transitions.
+  EXPECT_GE(trainer.learner().updates(), 200 - 40 - (ReplayConfig{}.n_step - 1));
   const std::string metrics = read_all(dir + "/metrics.jsonl");
   EXPECT_NE(metrics.find("\"type\":\"update\""), std::string::npos);
   EXPECT_EQ(metrics.find("nan"), std::string::npos);

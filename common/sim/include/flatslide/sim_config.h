@@ -57,7 +57,7 @@ struct PrimitiveConfig {
   double edge_margin = 0.006;       // m, from each table edge, inward
   // With keep_on_table, also guard the objects the slid one shoves, as a
   // straight-push model predicts them (flatslide/table_guard.h).
-  bool guard_shoved = false;
+  bool guard_shoved = true;
 };
 
 struct SimConfig {
