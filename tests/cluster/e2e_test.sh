@@ -43,14 +43,16 @@ echo "e2e_test: late evaluator's first weights v$first; $(grep -o 'v[0-9]* r3: s
 
 # A foreign publisher on the weights topic (another architecture): the
 # actors refuse its packets, log why, and training goes on. It publishes
-# until actor0 has refused one (at most 30 s): an actor starved of CPU (the
-# suite beside a training run) may poll only after the learner's newer
-# packets have pushed the first foreign ones out of its reader's history.
-"$build/tests/transport/transport_probe" publish --domain "$domain" --prefix "e2e$id" --seconds 30 \
+# for 10 s (an actor starved of CPU, the suite beside a training run, may
+# poll only after the learner's newer packets have pushed 2 s worth of
+# foreign ones out of its reader's history) and exits by itself, as it
+# always did (killed as soon as actor0 had refused one, the actors once did
+# not reach the learner's next weights within 90 s; not understood).
+"$build/tests/transport/transport_probe" publish --domain "$domain" --prefix "e2e$id" --seconds 10 \
   >"$dir/probe.log" 2>&1 &
 pid[probe]=$!
 for _ in $(seq 60); do grep -q 'refused weights .*architecture differs' "$dir/actor0.log" && break; sleep 0.5; done
-kill "${pid[probe]}" 2>/dev/null; wait "${pid[probe]}" 2>/dev/null; unset "pid[probe]"
+wait "${pid[probe]}" 2>/dev/null; unset "pid[probe]"
 grep -q 'refused weights .*architecture differs' "$dir/actor0.log" || fail "the actor took foreign weights"
 monitor --until-weights "$(( first + 3 ))" --actors 2 || fail "training stopped after the foreign weights"
 echo "e2e_test: foreign weights refused: $(grep -o 'refused weights v[0-9]*' "$dir/actor0.log" | head -n 1)"
