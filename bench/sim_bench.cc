@@ -65,6 +65,7 @@ SimConfig reference_config(SimConfig c) {
   c.physics.timestep = 0.001;
   c.physics.solver_iterations = 100;
   c.physics.sleep_far_objects = false;
+  c.physics.vertex_table_contacts = false;
   return c;
 }
 
@@ -140,7 +141,7 @@ int parse(int argc, char** argv, Options& o) {
     if (a == "--help" || a == "-h") {
       std::printf("usage: sim_bench [--config FILE] [--scenes N] [--primitives M] [--seed S]\n"
                   "                 [--only 3|6|9] [--reference 0|1]\n"
-                  "                 [--timestep S] [--sleep 0|1] [--wake M] [--tolerance T]\n"
+                  "                 [--timestep S] [--sleep 0|1] [--vertex 0|1] [--wake M] [--tolerance T]\n"
                   "                 [--iterations N] [--drag-speed M_S] [--drag-accel M_S2]\n"
                   "--only: one object count (the others print null); --reference 0: no\n"
                   "accuracy replay (for profiling the fast settings alone; accuracy prints null).\n"
@@ -159,6 +160,7 @@ int parse(int argc, char** argv, Options& o) {
     else if (a == "--config") o.app = load_app_config(v);
     else if (a == "--timestep") o.app.sim.physics.timestep = std::atof(v);
     else if (a == "--sleep") o.app.sim.physics.sleep_far_objects = std::atoi(v) != 0;
+    else if (a == "--vertex") o.app.sim.physics.vertex_table_contacts = std::atoi(v) != 0;
     else if (a == "--only") o.only_objects = std::atoi(v);
     else if (a == "--reference") o.reference = std::atoi(v) != 0;
     else if (a == "--wake") o.app.sim.physics.wake_distance = std::atof(v);

@@ -10,6 +10,7 @@ physics:                       # MuJoCo simulation
   solver_iterations: 20        # count, Newton solver iterations per step
   solver_tolerance: 1.0e-06    # unitless, solver early-exit tolerance (0 = run all iterations)
   sleep_far_objects: true      # bool, freeze objects away from the pusher
+  vertex_table_contacts: true  # bool, objects away from the table edges touch it at their corners only (same contacts, half as many)
   wake_distance: 0.01          # m, a sleeping object wakes when anything awake comes this close to its footprint
   table_friction: 0.4          # unitless, object-table sliding friction coefficient
   pad_friction: 1.2            # unitless, rubber pad on object tops friction coefficient

@@ -20,6 +20,7 @@ void for_each_field(const AppConfig& a, const AppConfig& b, F&& f) {
   FIELD("physics.solver_iterations", sim.physics.solver_iterations);
   FIELD("physics.solver_tolerance", sim.physics.solver_tolerance);
   FIELD("physics.sleep_far_objects", sim.physics.sleep_far_objects);
+  FIELD("physics.vertex_table_contacts", sim.physics.vertex_table_contacts);
   FIELD("physics.wake_distance", sim.physics.wake_distance);
   FIELD("physics.table_friction", sim.physics.table_friction);
   FIELD("physics.pad_friction", sim.physics.pad_friction);
@@ -84,7 +85,7 @@ AppConfig perturbed() {
   AppConfig c;
   c.seed = 18446744073709551615ull;
   PhysicsConfig& p = c.sim.physics;
-  p = {0.001, 50, 1e-9, false, 0.02, 0.35, 1.1, 400, 1200};
+  p = {0.001, 50, 1e-9, false, 0.02, false, 0.35, 1.1, 400, 1200};
   PusherConfig& u = c.sim.pusher;
   u = {0.025, 0.012, 7.5, 0.12, 1.5, 2500, 60, 0.1, 0.001, 0.04, 0.05, 2.0};
   c.sim.workspace = {{0.01, -0.2500000000000001}, 0.55, 0.03, {-0.3, 0.3, -0.25, 0.26}};

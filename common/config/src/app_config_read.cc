@@ -15,6 +15,7 @@ void read_physics(const YamlNode& node, PhysicsConfig& c) {
   r.read("solver_iterations", c.solver_iterations, /*lo=*/1, /*hi=*/1000);
   r.read("solver_tolerance", c.solver_tolerance, closed(0, 0.01));
   r.read("sleep_far_objects", c.sleep_far_objects);
+  r.read("vertex_table_contacts", c.vertex_table_contacts);
   r.read("wake_distance", c.wake_distance, closed(0, 0.1));           // m
   r.read("table_friction", c.table_friction, closed(0.05, 2.0));
   r.read("pad_friction", c.pad_friction, closed(0.1, 3.0));

@@ -36,6 +36,7 @@ void write_physics(YAML::Emitter& out, const PhysicsConfig& c) {
   put(out, "solver_iterations", c.solver_iterations);
   put(out, "solver_tolerance", c.solver_tolerance);
   put(out, "sleep_far_objects", c.sleep_far_objects);
+  put(out, "vertex_table_contacts", c.vertex_table_contacts);
   put(out, "wake_distance", c.wake_distance);
   put(out, "table_friction", c.table_friction);
   put(out, "pad_friction", c.pad_friction);

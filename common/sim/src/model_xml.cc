@@ -1,5 +1,6 @@
 #include "model_xml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -47,19 +48,36 @@ void write_pusher(std::ostream& os, const SimConfig& config) {
      << "</body>\n";
 }
 
+// Edge capsules in rings stacked up the object's side: the bottom ring
+// touches the table (at the table's edges, table_contacts.cc), the rings
+// above it only other objects and the pad. Vertex spheres stand in for the
+// bottom ring on the table away from its edges.
 void write_edges(std::ostream& os, const ObjectSpec& object, double friction) {
-  const double r = object.shape.thickness / 2;
+  const double h = object.shape.thickness;
+  const double r = edge_radius(object.shape);
   const Polygon inner = inset_convex(footprint(object.shape), r);
-  for (size_t i = 0; i < inner.size(); ++i) {
-    const Vec2 a = inner[i];
-    const Vec2 b = inner[(i + 1) % inner.size()];
-    os << "  <geom type='capsule' fromto='" << a.x << ' ' << a.y << " 0 " << b.x << ' ' << b.y
-       << " 0' size='" << r << "' contype='" << (kTableBit | kObjectBit) << "' conaffinity='"
-       << (kObjectBit | kPadBit) << "' friction='" << friction << " 0.005 0.0001'/>\n";
+  const int rings = edge_rings(object.shape);
+  for (int k = 0; k < rings; ++k) {
+    const double z = -h / 2 + r + (rings > 1 ? k * (h - 2 * r) / (rings - 1) : 0.0);
+    const int contype = k == 0 ? (kTableBit | kObjectBit) : kObjectBit;
+    for (size_t i = 0; i < inner.size(); ++i) {
+      const Vec2 a = inner[i];
+      const Vec2 b = inner[(i + 1) % inner.size()];
+      os << "  <geom type='capsule' fromto='" << a.x << ' ' << a.y << ' ' << z << ' ' << b.x
+         << ' ' << b.y << ' ' << z << "' size='" << r << "' contype='" << contype
+         << "' conaffinity='" << (kObjectBit | kPadBit) << "' friction='" << friction
+         << " 0.005 0.0001'" << (k == 0 ? " group='1'" : "") << "/>\n";
+    }
+  }
+  for (const Vec2& v : inner) {
+    os << "  <geom type='sphere' pos='" << v.x << ' ' << v.y << ' ' << -h / 2 + r << "' size='"
+       << r << "' contype='0' conaffinity='0' friction='" << friction
+       << " 0.005 0.0001' group='2' solref='" << kVertexSolref << " 1' solimp='" << kVertexDmin
+       << ' ' << kVertexDmax << " 0.001 0.5 2'/>\n";
   }
   const double s = plate_half_side(object.shape);
-  os << "  <geom type='box' pos='0 0 " << r - kPlateHalfHeight << "' size='" << s << ' ' << s
-     << ' ' << kPlateHalfHeight << "' contype='0' conaffinity='" << kPadBit << "'/>\n";
+  os << "  <geom type='box' pos='0 0 " << h / 2 - kPlateHalfHeight << "' size='" << s << ' '
+     << s << ' ' << kPlateHalfHeight << "' contype='0' conaffinity='" << kPadBit << "'/>\n";
 }
 
 void write_object(std::ostream& os, const SimConfig& config, const ObjectSpec& object,
@@ -100,9 +118,28 @@ MassProperties mass_properties(const ObjectSpec& object) {
   return mp;
 }
 
+int inner_contype(int group, int contype) {
+  if (group == kBottomRingGroup) return contype & ~kTableBit;
+  if (group == kVertexSphereGroup) return kTableBit;
+  return contype;
+}
+
+double edge_radius(const ShapeSpec& shape) {
+  const double h = shape.thickness;
+  const double clearance = inner_clearance_convex(footprint(shape), Vec2{});
+  const double rolling_limit = std::max(kMinEdgeRadius, clearance - kSupportPerThickness * h);
+  return std::min(h / 2, rolling_limit);
+}
+
+int edge_rings(const ShapeSpec& shape) {
+  const double h = shape.thickness;
+  const double r = edge_radius(shape);
+  // Neighbouring rings overlap or touch: no gap in the side.
+  return 1 + static_cast<int>(std::ceil((h - 2 * r) / (2 * r) - 1e-9));
+}
+
 double plate_half_side(const ShapeSpec& shape) {
-  const double r = shape.thickness / 2;
-  const Polygon inner = inset_convex(footprint(shape), r);
+  const Polygon inner = inset_convex(footprint(shape), edge_radius(shape));
   return 0.95 * inner_clearance_convex(inner, Vec2{}) / std::sqrt(2.0);
 }
 

@@ -19,6 +19,26 @@ inline constexpr int kPadBit = 2;
 inline constexpr int kObjectBit = 4;
 inline constexpr double kPlateHalfHeight = 0.001;  // m
 
+// Geom groups of a polygon object: the bottom ring of edge capsules, and the
+// spheres at its corners that take its table contacts away from the table's
+// edges (PhysicsConfig::vertex_table_contacts; table_contacts.cc).
+inline constexpr int kBottomRingGroup = 1;
+inline constexpr int kVertexSphereGroup = 2;
+// A corner of a polygon object touches the table through the two capsules
+// that meet there: two identical contacts, which MuJoCo's soft-constraint
+// solution treats as one with half the regularisation R = (1 - d) / d * A.
+// One vertex sphere matches that pair: impedance d' = 2d / (1 + d) at both
+// ends of MuJoCo's default solimp (0.9, 0.95), and the time constant
+// scaled by dmax / dmax' so the reference acceleration's stiffness and
+// damping stay those of solref (0.02, 1). Only the impedance's penetration
+// term differs, by 2.5-5%.
+// The contact type of a geom (compiled `contype`, `group`) while its object
+// is away from the table's edges.
+int inner_contype(int group, int contype);
+inline constexpr double kVertexDmin = 2 * 0.9 / 1.9;
+inline constexpr double kVertexDmax = 2 * 0.95 / 1.95;
+inline constexpr double kVertexSolref = 0.02 * 0.95 / kVertexDmax;  // s
+
 inline constexpr double kSpawnLift = 0.0005;   // m above the table at spawn
 inline constexpr double kPusherMass = 0.3;     // kg
 
@@ -28,6 +48,22 @@ struct MassProperties {
   double ixx = 0, iyy = 0, izz = 0, ixy = 0;  // kg m^2 about the centroid
 };
 MassProperties mass_properties(const ObjectSpec& object);
+
+// Radius (m) of the edge capsules of a polygon object. Half the thickness
+// (one ring of capsules spans the side) unless that rounds the bottom so far
+// that a drag rolls the object over its edge: a thick, small triangle, its
+// capsules almost meeting, rolled like a log under the pad. The support
+// polygon (the footprint inset by the radius) keeps a clearance of
+// kSupportPerThickness times the thickness around the centroid: the pad's
+// drag, resisted by table friction at the bottom, tips a prism when the
+// friction coefficient (0.4 by default) times its thickness exceeds that
+// clearance. Never below kMinEdgeRadius. docs/simulation.md, "Edge radius".
+inline constexpr double kSupportPerThickness = 0.5;
+inline constexpr double kMinEdgeRadius = 0.002;  // m
+double edge_radius(const ShapeSpec& shape);
+// Rings of edge capsules stacked up the side (1 when the radius is half the
+// thickness); only the bottom ring touches the table.
+int edge_rings(const ShapeSpec& shape);
 
 // Half-side (m) of the square top plate of a polygon object: centred on the
 // centroid, inside the capsule edges; it gives the pad a flat top.

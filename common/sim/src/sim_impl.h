@@ -21,7 +21,8 @@ struct ObjectSlot {
   double mass = 0;      // kg
   double radius = 0;    // m, footprint circumradius about the centroid
   double half_thickness = 0;  // m
-  std::vector<int> contype;      // as compiled, restored on waking
+  std::vector<int> contype;      // as compiled (table contacts at the edge)
+  std::vector<int> contype_inner;  // away from the table's edges (table_contacts.cc)
   std::vector<int> conaffinity;
 };
 
@@ -44,6 +45,7 @@ struct Simulator::Impl {
   std::array<int, 3> pusher_dof{};
   std::vector<bool> asleep;   // collisions off, gravity cancelled
   std::vector<bool> frozen;   // fell far below the table: out of the simulation
+  std::vector<bool> at_edge;  // table contacts through the edge capsules
   // Table frame, footprint and its box of each object, refreshed every step
   // while it is awake; a sleeper does not move, so its entries stay exact.
   std::vector<Polygon> shapes;
@@ -87,6 +89,12 @@ struct Simulator::Impl {
   void sleep_resting();
   void wake_all();
   void freeze_fallen();
+
+  // Table contacts (see table_contacts.cc): edge capsules near the table's
+  // edges, corner spheres elsewhere; for the awake objects, from `bounds`.
+  bool near_table_edge(int i) const;
+  void update_table_contacts();
+  void apply_contype(int i);  // the awake contact types of object i's geoms
 
   void park_pad();
   int warning_count(int kind) const { return data->warning[kind].number; }

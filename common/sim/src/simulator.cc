@@ -35,10 +35,13 @@ Simulator::Impl::Impl(const SimConfig& c, const Scene& s)
   index_model();
   asleep.assign(slots.size(), false);
   frozen.assign(slots.size(), false);
+  at_edge.assign(slots.size(), true);
   shapes.assign(slots.size(), Polygon{});
   bounds.assign(slots.size(), Rect{});
   still_steps.assign(slots.size(), 0);
   park_pad();
+  refresh_bounds();
+  update_table_contacts();
   mj_forward(model.get(), data.get());
 }
 
@@ -61,6 +64,8 @@ void Simulator::Impl::index_model() {
     slot.geom_end = slot.geom_begin + m->body_geomnum[slot.body];
     for (int g = slot.geom_begin; g < slot.geom_end; ++g) {
       slot.contype.push_back(m->geom_contype[g]);
+      slot.contype_inner.push_back(sim_internal::inner_contype(m->geom_group[g],
+                                                               m->geom_contype[g]));
       slot.conaffinity.push_back(m->geom_conaffinity[g]);
     }
     slot.mass = m->body_mass[slot.body];
@@ -112,10 +117,11 @@ void Simulator::Impl::step() {
   solver_iterations += data->solver_iter;
   max_contacts = std::max(max_contacts, data->ncon);
   contact_sum += data->ncon;
-  if (config.physics.sleep_far_objects) refresh_bounds();
+  if (config.physics.sleep_far_objects || config.physics.vertex_table_contacts) refresh_bounds();
   sleep_resting();
   wake_touched();
   freeze_fallen();
+  update_table_contacts();
 }
 
 int Simulator::Impl::settle() {
@@ -201,6 +207,8 @@ void Simulator::restore(const SimState& s) {
   impl_->frozen.assign(impl_->slots.size(), false);
   impl_->wake_all();
   impl_->freeze_fallen();
+  impl_->refresh_bounds();
+  impl_->update_table_contacts();
   // States are saved between primitives, with the pad parked: only the
   // pad's reference needs resetting, its joints come from the state.
   impl_->pad = {};

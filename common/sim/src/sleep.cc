@@ -21,9 +21,10 @@ void Simulator::Impl::set_asleep(int i, bool sleep) {
   const sim_internal::ObjectSlot& s = slots[i];
   mjModel* m = model.get();
   for (int g = s.geom_begin; g < s.geom_end; ++g) {
-    m->geom_contype[g] = sleep ? 0 : s.contype[g - s.geom_begin];
+    m->geom_contype[g] = 0;
     m->geom_conaffinity[g] = sleep ? 0 : s.conaffinity[g - s.geom_begin];
   }
+  if (!sleep) apply_contype(i);
   double* xfrc = data->xfrc_applied + 6 * s.body;
   for (int a = 0; a < 6; ++a) xfrc[a] = 0;
   if (sleep) {

@@ -12,6 +12,10 @@ struct PhysicsConfig {
   double solver_tolerance = 1e-6;
   bool sleep_far_objects = true;    // freeze objects away from the pusher
   double wake_distance = 0.01;      // m; a frozen object wakes this close
+  // Objects away from the table's edges touch the table at their corners
+  // only (one sphere each, not the two edge capsules meeting there); the
+  // same contacts, half as many. docs/simulation.md, "Vertex contacts".
+  bool vertex_table_contacts = true;
   double table_friction = 0.4;      // object-table sliding friction
   double pad_friction = 1.2;        // rubber pad on object tops
   int nconmax = 250;                // MuJoCo 2.2 contact buffer
