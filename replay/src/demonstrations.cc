@@ -10,6 +10,7 @@
 #include "flatslide/protocol.h"
 #include "flatslide/recorder.h"
 #include "flatslide/replay_buffer.h"
+#include "flatslide/simulator.h"
 #include "flatslide/scenegen.h"
 
 namespace flatslide {
@@ -121,7 +122,8 @@ std::vector<Transition> expert_demonstrations(const AppConfig& app,
 uint64_t demonstration_settings(const AppConfig& app, const CurriculumConfig& curriculum) {
   std::ostringstream o;
   o << dump_app_config(app) << "\ncurriculum: " << curriculum.min_objects << ' '
-    << curriculum.max_objects << ' ' << static_cast<int>(curriculum.targets) << "\n";
+    << curriculum.max_objects << ' ' << static_cast<int>(curriculum.targets) << "\n"
+    << "sim model version: " << kSimModelVersion << "\n";
   return protocol::fnv1a64(o.str());
 }
 

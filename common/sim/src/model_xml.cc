@@ -48,10 +48,10 @@ void write_pusher(std::ostream& os, const SimConfig& config) {
      << "</body>\n";
 }
 
-// Edge capsules in rings stacked up the object's side: the bottom ring
-// touches the table (at the table's edges, table_contacts.cc), the rings
-// above it only other objects and the pad. Vertex spheres stand in for the
-// bottom ring on the table away from its edges.
+// Edge capsules in rings stacked up the object's side. The bottom ring
+// touches the table at the table's edges (table_contacts.cc), vertex spheres
+// stand in for it elsewhere; the rings above it touch the table only when
+// the object lies on its side or upside down.
 void write_edges(std::ostream& os, const ObjectSpec& object, double friction) {
   const double h = object.shape.thickness;
   const double r = edge_radius(object.shape);
@@ -59,21 +59,23 @@ void write_edges(std::ostream& os, const ObjectSpec& object, double friction) {
   const int rings = edge_rings(object.shape);
   for (int k = 0; k < rings; ++k) {
     const double z = -h / 2 + r + (rings > 1 ? k * (h - 2 * r) / (rings - 1) : 0.0);
-    const int contype = k == 0 ? (kTableBit | kObjectBit) : kObjectBit;
     for (size_t i = 0; i < inner.size(); ++i) {
       const Vec2 a = inner[i];
       const Vec2 b = inner[(i + 1) % inner.size()];
       os << "  <geom type='capsule' fromto='" << a.x << ' ' << a.y << ' ' << z << ' ' << b.x
-         << ' ' << b.y << ' ' << z << "' size='" << r << "' contype='" << contype
+         << ' ' << b.y << ' ' << z << "' size='" << r << "' contype='" << (kTableBit | kObjectBit)
          << "' conaffinity='" << (kObjectBit | kPadBit) << "' friction='" << friction
-         << " 0.005 0.0001'" << (k == 0 ? " group='1'" : "") << "/>\n";
+         << " 0.005 0.0001' group='" << (k == 0 ? kBottomRingGroup : 0) << "'/>\n";
     }
   }
-  for (const Vec2& v : inner) {
+  const int stride = vertex_stride(static_cast<int>(inner.size()));
+  const VertexImpedance imp = vertex_impedance(2 * stride);
+  for (size_t i = 0; i < inner.size(); i += stride) {
+    const Vec2 v = inner[i];
     os << "  <geom type='sphere' pos='" << v.x << ' ' << v.y << ' ' << -h / 2 + r << "' size='"
-       << r << "' contype='0' conaffinity='0' friction='" << friction
-       << " 0.005 0.0001' group='2' solref='" << kVertexSolref << " 1' solimp='" << kVertexDmin
-       << ' ' << kVertexDmax << " 0.001 0.5 2'/>\n";
+       << r << "' contype='0' conaffinity='0' friction='" << friction << " 0.005 0.0001' group='"
+       << kVertexSphereGroup << "' solref='" << imp.timeconst << " 1' solimp='" << imp.dmin
+       << ' ' << imp.dmax << " 0.001 0.5 2'/>\n";
   }
   const double s = plate_half_side(object.shape);
   os << "  <geom type='box' pos='0 0 " << h / 2 - kPlateHalfHeight << "' size='" << s << ' '
@@ -116,6 +118,18 @@ MassProperties mass_properties(const ObjectSpec& object) {
   mp.izz = rho * h * (am.ixx + am.iyy);
   mp.ixy = -rho * h * am.ixy;
   return mp;
+}
+
+VertexImpedance vertex_impedance(int m) {
+  const auto merged = [m](double d) { return m * d / (1 + (m - 1) * d); };
+  const double dmax = merged(0.95);
+  return {merged(0.9), dmax, 0.02 * 0.95 / dmax};
+}
+
+int vertex_stride(int n) {
+  int stride = 1;
+  while (n / stride > kMaxVertexSpheres && n % (2 * stride) == 0) stride *= 2;
+  return stride;
 }
 
 int inner_contype(int group, int contype) {

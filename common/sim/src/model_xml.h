@@ -27,17 +27,24 @@ inline constexpr int kVertexSphereGroup = 2;
 // A corner of a polygon object touches the table through the two capsules
 // that meet there: two identical contacts, which MuJoCo's soft-constraint
 // solution treats as one with half the regularisation R = (1 - d) / d * A.
-// One vertex sphere matches that pair: impedance d' = 2d / (1 + d) at both
-// ends of MuJoCo's default solimp (0.9, 0.95), and the time constant
+// A vertex sphere standing for m such contacts (2, or 4 where it stands for
+// its own corner and a skipped neighbour's on a ring of more than
+// kMaxVertexSpheres corners) gets the impedance d' = m d / (1 + (m - 1) d) at
+// both ends of MuJoCo's default solimp (0.9, 0.95), and the time constant
 // scaled by dmax / dmax' so the reference acceleration's stiffness and
-// damping stay those of solref (0.02, 1). Only the impedance's penetration
-// term differs, by 2.5-5%.
+// damping stay those of solref (0.02, 1); only the impedance's penetration
+// term differs, by at most 10%.
+struct VertexImpedance {
+  double dmin, dmax;
+  double timeconst;  // s
+};
+VertexImpedance vertex_impedance(int m);
+inline constexpr int kMaxVertexSpheres = 6;
 // The contact type of a geom (compiled `contype`, `group`) while its object
 // is away from the table's edges.
 int inner_contype(int group, int contype);
-inline constexpr double kVertexDmin = 2 * 0.9 / 1.9;
-inline constexpr double kVertexDmax = 2 * 0.95 / 1.95;
-inline constexpr double kVertexSolref = 0.02 * 0.95 / kVertexDmax;  // s
+// Every how many corners of a ring of n a vertex sphere sits.
+int vertex_stride(int n);
 
 inline constexpr double kSpawnLift = 0.0005;   // m above the table at spawn
 inline constexpr double kPusherMass = 0.3;     // kg

@@ -72,8 +72,8 @@ struct DemonstrationFileInfo {
 };
 
 // FNV-1a 64 of what a demonstration depends on besides the fields above:
-// the world (dump_app_config) and the curriculum's object counts and
-// target rule.
+// the world (dump_app_config), the curriculum's object counts and target
+// rule, and the simulator's model version (kSimModelVersion).
 uint64_t demonstration_settings(const AppConfig& app, const CurriculumConfig& curriculum);
 
 // Writes FILE and FILE.txt (each through a .tmp file and a rename); throws

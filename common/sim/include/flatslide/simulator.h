@@ -19,6 +19,13 @@
 
 namespace flatslide {
 
+// Version of the MuJoCo model a scene is built into (object geometry and
+// contacts, docs/simulation.md), for files that depend on the physics but
+// not only on the configuration: a demonstration file recorded under
+// another version is recorded again. 2: edge radius capped against
+// rolling, vertex table contacts (2026-12-15).
+inline constexpr int kSimModelVersion = 2;
+
 // The paper's primitive (k, d, theta): slide object k by d metres in
 // direction theta (radians, table frame, 0 = +x), pressing at its centroid.
 struct SlideAction {
