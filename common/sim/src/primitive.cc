@@ -181,7 +181,7 @@ constexpr double kShoveSlack = 0.002;
 // m: a drag overlapping an object across its direction by less only grazes
 // it (deflects it sideways) in the shove model. 1 cm: with this constant
 // set to 0 / 0.01 / 0.02 m by hand (2026-12-15; `build/tools/evaluate
-// --config F --suites c9,c6 --episodes 50`, F with guard_shoved: true) the
+// --config F --suites c9,c6 --episodes 50`, F the shove guard on) the
 // scripted expert took 8.90 / 8.20 / 8.04 actions on c9 and 4.80 / 4.44 /
 // 3.96 on c6; runs/full9's weights scored the same at 0 and 0.01 (r9 50 /
 // 48, c3 82 / 81, c6 49 / 48%).
