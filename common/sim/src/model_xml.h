@@ -33,7 +33,7 @@ inline constexpr int kVertexSphereGroup = 2;
 // both ends of MuJoCo's default solimp (0.9, 0.95), and the time constant
 // scaled by dmax / dmax' so the reference acceleration's stiffness and
 // damping stay those of solref (0.02, 1); only the impedance's penetration
-// term differs, by at most 10%.
+// term differs, by 2.5-8%.
 struct VertexImpedance {
   double dmin, dmax;
   double timeconst;  // s
@@ -69,7 +69,8 @@ inline constexpr double kSupportPerThickness = 0.5;
 inline constexpr double kMinEdgeRadius = 0.002;  // m
 double edge_radius(const ShapeSpec& shape);
 // Rings of edge capsules stacked up the side (1 when the radius is half the
-// thickness); only the bottom ring touches the table.
+// thickness); the bottom ring is the one on the table while the object lies
+// flat.
 int edge_rings(const ShapeSpec& shape);
 
 // Half-side (m) of the square top plate of a polygon object: centred on the

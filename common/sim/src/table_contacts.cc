@@ -2,13 +2,13 @@
 // touches the table through the bottom ring of its edge capsules, whose
 // support along the line where an edge crosses the table edge keeps an
 // overhanging object with its centre of mass on the table from tipping.
-// Away from the edges a capsule lying flat touches the table only at its two
-// ends, so every corner makes two identical contacts; one sphere per corner
-// (model_xml.h: vertex_impedance) makes the same
-// contact once; on a disc's ring of 12, every other corner carries the pair
-// of its skipped neighbour too (the same ring radius, so the same friction
-// torque against turning). Switched per awake object every step from its footprint box;
-// a sleeper does not move, so its mode stays right.
+// Away from the edges a capsule lying flat touches the table only at its
+// two ends, so every corner makes two identical contacts; one sphere per
+// corner (model_xml.h: vertex_impedance) makes the same contact once. On a
+// disc's ring of 12, every other corner's sphere carries its skipped
+// neighbour's pair too (the same ring radius, so the same friction torque
+// against turning). Switched per awake object every step from its
+// footprint box; a sleeper does not move, so its mode stays right.
 #include "model_xml.h"
 #include "sim_impl.h"
 
