@@ -60,7 +60,8 @@ TEST(VertexContactsTest, ObjectsRestAtTheHeightTheEdgeCapsulesGive) {
 
 // Within 1 mm and 0.02 rad: the two differ by up to 0.53 mm and 0.013 rad
 // on these slides (the trapezoid along x), as much as the 5 ms step differs
-// from a 1 ms one (edge capsules alone: up to 0.29 mm, 0.011 rad).
+// from a 1 ms one (edge capsules alone: up to 0.29 mm, 0.011 rad; measured
+// with a throwaway program on these slides).
 TEST(VertexContactsTest, SlidesEndWhereTheEdgeCapsulesTakeThem) {
   for (ShapeKind kind : kAllShapeKinds) {
     for (double angle : {0.0, kPi / 2, 3 * kPi / 4}) {
@@ -79,18 +80,18 @@ TEST(VertexContactsTest, SlidesEndWhereTheEdgeCapsulesTakeThem) {
 }
 
 TEST(VertexContactsTest, RestoredStateContinuesBitForBitAcrossTheEdgeZone) {
-  // A disc 5 cm from the x_max edge: its footprint starts inside the edge
-  // zone, leaves it, and comes back.
+  // A disc of radius 3 cm, its centre 3.5 cm from the x_max edge: its
+  // footprint starts inside the 1 cm edge zone, leaves it, and comes back.
   const TableSpec table;
-  Scene scene = one_object_scene(ShapeKind::kDisc, table.size_x / 2 - 0.05, 0.0);
+  Scene scene = one_object_scene(ShapeKind::kDisc, table.size_x / 2 - 0.035, 0.0);
   Simulator original(SimConfig{}, scene);
   original.slide({0, 0.06, kPi});
   const SimState saved = original.save();
-  original.slide({0, 0.05, 0.0});
+  original.slide({0, 0.08, 0.0});
   original.slide({0, 0.04, kPi / 2});
 
   Simulator restored(SimConfig{}, saved);
-  restored.slide({0, 0.05, 0.0});
+  restored.slide({0, 0.08, 0.0});
   restored.slide({0, 0.04, kPi / 2});
   EXPECT_EQ(restored.save().qpos, original.save().qpos);
   EXPECT_EQ(restored.save().qvel, original.save().qvel);
