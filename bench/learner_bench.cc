@@ -98,9 +98,9 @@ int run(int updates, int batch, bool context_max) {
   ReplayBuffer buffer(train_buffer_options(rc));
   fill(buffer, app, 60);
   ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
-  OursConfig oc;
+  PerObjectTd3Config oc;
   oc.actor.context_max = oc.critic.context_max = context_max;
-  OursAgent agent(obs.object_dim(), oc, app.sim.primitive);
+  PerObjectTd3Agent agent(obs.object_dim(), oc, app.sim.primitive);
   BatchBuilder builder(obs, agent);
   std::vector<Transition> sample;
   AgentBatch b;
@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
   int updates = 30;
   int batch = flatslide::TrainerConfig{}.batch_size;
   std::string algo = "ours";
-  bool context_max = flatslide::OursConfig{}.actor.context_max;
+  bool context_max = flatslide::PerObjectTd3Config{}.actor.context_max;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
                    flatslide::kAlgorithmNames);
       return 2;
     }
-    if (*parsed == flatslide::Algorithm::kOurs) return flatslide::run(updates, batch, context_max);
+    if (*parsed == flatslide::Algorithm::kPerObjectTd3) return flatslide::run(updates, batch, context_max);
     return flatslide::run_agent(*parsed, updates, batch);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "learner_bench: %s\n", e.what());

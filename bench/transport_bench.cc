@@ -33,9 +33,9 @@
 //     distribution seen by an actor (write() + validate + serialisation,
 //     and the replay process competing for the same cores).
 //   weights_latency_ms_p50 / _p99: the default weights packet
-//     (pack_weights of an OursAgent built like the learner's default:
+//     (pack_weights of an PerObjectTd3Agent built like the learner's default:
 //     ObservationBuilder(ObservationConfig{}, workspace, task).object_dim(),
-//     OursConfig{}, app.sim.primitive; blob size printed) published
+//     PerObjectTd3Config{}, app.sim.primitive; blob size printed) published
 //     --packets times at 10 Hz by one forked process to --subscribers
 //     forked processes, each with its own Node and weights reader (RELIABLE,
 //     TRANSIENT_LOCAL, KEEP_LAST(1)). Latency = the subscriber's take()

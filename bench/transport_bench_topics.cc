@@ -14,7 +14,7 @@
 
 #include "flatslide/app_config.h"
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/weights_codec.h"
 #include "transport_bench_phases.h"
 
@@ -63,7 +63,7 @@ int weights_subscriber(const TransportConfig& config, const Options& o, int inde
 int weights_publisher(const TransportConfig& config, const Options& o, int from, int to) {
   const AppConfig app = load_app_config(default_app_config_path());
   const ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
-  OursAgent agent(obs.object_dim(), OursConfig{}, app.sim.primitive);
+  PerObjectTd3Agent agent(obs.object_dim(), PerObjectTd3Config{}, app.sim.primitive);
   protocol::WeightsPacket p = pack_weights(agent, 1);
   Node node(config, "bench-weights");
   auto writer = node.weights_writer();
@@ -129,7 +129,7 @@ WeightsResult weights_phase(const TransportConfig& base, const Options& o) {
   res.p99 = percentile(all, 0.99);
   res.max = worst;
   res.p99_later = percentile(later, 0.99);
-  std::printf("weights (default OursAgent, blob %zu bytes) at 10 Hz to %d subscriber processes: p50 %.3f ms, "
+  std::printf("weights (default PerObjectTd3Agent, blob %zu bytes) at 10 Hz to %d subscriber processes: p50 %.3f ms, "
               "p99 %.3f ms, max %.3f ms (packet %d) over %lld of %lld (packet, subscriber) pairs (per subscriber: %s; "
               "write failures %lld, rejected %lld); without packet 1: p50 %.3f ms, p99 %.3f ms\n",
               res.blob_bytes, o.subscribers, res.p50, res.p99, res.max, int(worst_version),

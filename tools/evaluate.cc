@@ -24,7 +24,7 @@ struct Args {
   std::string checkpoint;  // <run>/checkpoint; "" = the scripted expert
   std::string suites = "r3,r6,r9,c3,c6,c9";
   int episodes = 0;        // per suite, 0 = all
-  bool layer_norm = OursConfig{}.actor.layer_norm;  // the default agent's
+  bool layer_norm = PerObjectTd3Config{}.actor.layer_norm;  // the default agent's
   std::string algo = "ours";
   std::string train_config;  // the run's train.yaml: agent and observation settings
   bool agent_flags = false;  // --algo, --layer-norm or --max-objects given
@@ -101,7 +101,7 @@ int run(const Args& a) {
                                          kAlgorithmNames);
   if (path.empty()) {
     ac.algorithm = *algo;
-    ac.ours.actor.layer_norm = ac.ours.critic.layer_norm = a.layer_norm;
+    ac.td3.actor.layer_norm = ac.td3.critic.layer_norm = a.layer_norm;
     ac.baseline.max_objects = a.max_objects;
   }
   std::unique_ptr<Agent> agent;

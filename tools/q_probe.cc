@@ -13,7 +13,7 @@
 
 #include "flatslide/app_config.h"
 #include "flatslide/expert.h"
-#include "flatslide/ours_learner.h"
+#include "flatslide/per_object_td3_learner.h"
 #include "flatslide/scene_file.h"
 #include "flatslide/train_settings.h"
 
@@ -75,7 +75,7 @@ bool parse(int argc, char** argv, Options& o, bool& help) {
 }
 
 // Q1 of one slide of object k in the state whose columns are xs.
-float q1_of(OursAgent& agent, const nn::CRef<float>& xs, const SlideAction& a) {
+float q1_of(PerObjectTd3Agent& agent, const nn::CRef<float>& xs, const SlideAction& a) {
   float a_d = 0, a_theta = 0;
   agent.encode(a.distance, a.angle, a_d, a_theta);
   nn::Mat<float> extra(3, 1);
@@ -85,7 +85,7 @@ float q1_of(OursAgent& agent, const nn::CRef<float>& xs, const SlideAction& a) {
   return agent.critic(0).forward(xs, offsets, query, extra)(0, 0);
 }
 
-void probe(OursLearner& learner, SlideEnv& env, const Scene& scene, int index) {
+void probe(PerObjectTd3Learner& learner, SlideEnv& env, const Scene& scene, int index) {
   env.reset(scene);
   const int n = static_cast<int>(env.states().size());
   const int dim = learner.observations().object_dim();
@@ -93,7 +93,7 @@ void probe(OursLearner& learner, SlideEnv& env, const Scene& scene, int index) {
   learner.observations().build(env.scene(), env.states(), cols.data());
   const Eigen::Map<const nn::Mat<float>> xs(cols.data(), dim, n);
   std::mt19937_64 rng(1);
-  OursAgent& agent = learner.ours();
+  PerObjectTd3Agent& agent = learner.td3_agent();
   const ActionChoice greedy = agent.act(cols.data(), n, Exploration{}, rng);
   std::printf("scene %d: the agent slides object %d\n", index, greedy.object);
   const std::vector<int> offsets = {0, n};
@@ -121,7 +121,7 @@ int run(const Options& o) {
   const AppConfig app = load_app_config(o.config.empty() ? default_app_config_path() : o.config);
   const TrainSettings s =
       load_checkpoint_train_settings(o.checkpoint, o.train_config, "q_probe");
-  OursLearner learner(s.agent_config().ours, s.observation, app.sim.workspace, app.task,
+  PerObjectTd3Learner learner(s.agent_config().td3, s.observation, app.sim.workspace, app.task,
                       app.sim.primitive);
   learner.load(std::filesystem::path(o.checkpoint) / "agent");
   const Suite suite = load_suite_file(o.suite);

@@ -41,7 +41,7 @@ struct ActorCore::Impl {
   uint64_t seed;  // AppConfig::seed + id
   SlideEnv env;
   ObservationBuilder obs;
-  OursAgent agent;
+  PerObjectTd3Agent agent;
   AgentPolicy learned;
   RandomPolicy random;
   ScriptedExpert expert;

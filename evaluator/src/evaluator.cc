@@ -31,7 +31,7 @@ struct EvaluatorCore::Impl {
   EvaluatorConfig config;
   SlideEnv env;
   ObservationBuilder obs;
-  OursAgent agent;
+  PerObjectTd3Agent agent;
   std::vector<Suite> suites;
   std::FILE* file = nullptr;
   uint64_t round_version = 0;      // the version being evaluated (0: idle)
@@ -53,7 +53,7 @@ struct EvaluatorCore::Impl {
     return true;
   }
 
-  Impl(const AppConfig& a, const EvaluatorConfig& c, const OursConfig& oc,
+  Impl(const AppConfig& a, const EvaluatorConfig& c, const PerObjectTd3Config& oc,
        const ObservationConfig& ob)
       : app(a), config(c), env(EnvConfig{a.sim, a.task, a.reward}),
         obs(ob, a.sim.workspace, a.task), agent(obs.object_dim(), oc, a.sim.primitive) {}
@@ -63,7 +63,7 @@ struct EvaluatorCore::Impl {
 };
 
 EvaluatorCore::EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config,
-                             const OursConfig& agent, const ObservationConfig& observation,
+                             const PerObjectTd3Config& agent, const ObservationConfig& observation,
                              const std::filesystem::path& out_dir)
     : impl_(std::make_unique<Impl>(app, config, agent, observation)) {
   if (const std::string why = validate(config); !why.empty()) throw std::invalid_argument(why);

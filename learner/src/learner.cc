@@ -38,7 +38,7 @@ LearnerConfig checked(const LearnerConfig& c) {
 struct LearnerCore::Impl {
   LearnerConfig config;
   ObservationBuilder obs;
-  OursAgent agent;
+  PerObjectTd3Agent agent;
   BatchBuilder builder;
   AgentBatch batch;
   std::mt19937_64 update_rng;
@@ -209,6 +209,6 @@ double LearnerCore::recent_success(int objects) const {
   return double(wins) / double(q.size());
 }
 const UpdateStats& LearnerCore::last_update() const { return impl_->last; }
-OursAgent& LearnerCore::agent() { return impl_->agent; }
+PerObjectTd3Agent& LearnerCore::agent() { return impl_->agent; }
 
 }  // namespace flatslide

@@ -27,8 +27,8 @@ const Algorithm kBaselines[] = {Algorithm::kPdqn, Algorithm::kMpdqn, Algorithm::
 AgentConfig small_config(Algorithm a, int max_objects = 4) {
   AgentConfig c;
   c.algorithm = a;
-  c.ours.actor = {{32, 32}, {32}, false};
-  c.ours.critic = {{32, 32}, {32}, false};
+  c.td3.actor = {{32, 32}, {32}, false};
+  c.td3.critic = {{32, 32}, {32}, false};
   c.baseline = {max_objects, {32, 32}, {32, 32}};
   return c;
 }
@@ -172,7 +172,7 @@ INSTANTIATE_TEST_SUITE_P(All, BaselineTest, ::testing::ValuesIn(kBaselines),
                          [](const auto& info) { return std::string(algorithm_name(info.param)); });
 
 TEST(AlgorithmNameTest, EveryNameParsesBack) {
-  for (Algorithm a : {Algorithm::kOurs, Algorithm::kPdqn, Algorithm::kMpdqn, Algorithm::kQtd3,
+  for (Algorithm a : {Algorithm::kPerObjectTd3, Algorithm::kPdqn, Algorithm::kMpdqn, Algorithm::kQtd3,
                       Algorithm::kArbitraryTd3}) {
     EXPECT_EQ(parse_algorithm(algorithm_name(a)), a);
   }

@@ -13,8 +13,8 @@ namespace flatslide::testing_support {
 
 inline AppConfig world() { return load_app_config(default_app_config_path()); }
 
-inline OursConfig small_agent() {
-  OursConfig c;
+inline PerObjectTd3Config small_agent() {
+  PerObjectTd3Config c;
   c.actor = {{32, 32}, {32}, false};
   c.critic = {{32, 32}, {32}, false};
   return c;

@@ -35,8 +35,8 @@ TrainerConfig short_run(const std::string& dir, int64_t steps) {
 AgentConfig small(Algorithm a) {
   AgentConfig c;
   c.algorithm = a;
-  c.ours.actor = {{64, 64}, {64}, false};
-  c.ours.critic = {{64, 64}, {64}, false};
+  c.td3.actor = {{64, 64}, {64}, false};
+  c.td3.critic = {{64, 64}, {64}, false};
   c.baseline = {3, {64, 64}, {64, 64}};
   return c;
 }
@@ -66,7 +66,7 @@ TEST_P(AlgorithmRunTest, ShortRunTrainsWithFiniteLosses) {
   EXPECT_EQ(metrics.find("nan"), std::string::npos);
   EXPECT_EQ(metrics.find("inf"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir + "/checkpoint/agent/agent.txt"));
-  EXPECT_EQ(GetParam() == Algorithm::kOurs, [&] {
+  EXPECT_EQ(GetParam() == Algorithm::kPerObjectTd3, [&] {
     try {
       trainer.agent();
       return true;
@@ -77,7 +77,7 @@ TEST_P(AlgorithmRunTest, ShortRunTrainsWithFiniteLosses) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, AlgorithmRunTest,
-                         ::testing::Values(Algorithm::kOurs, Algorithm::kPdqn, Algorithm::kMpdqn,
+                         ::testing::Values(Algorithm::kPerObjectTd3, Algorithm::kPdqn, Algorithm::kMpdqn,
                                            Algorithm::kQtd3, Algorithm::kArbitraryTd3),
                          [](const auto& info) { return std::string(algorithm_name(info.param)); });
 

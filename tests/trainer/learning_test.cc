@@ -28,7 +28,7 @@ TEST(LearningTest, OursLearnsTheOneObjectTaskWithDemonstrations) {
   t.progress = false;
   t.out_dir = ::testing::TempDir() + "/flatslide_learning_test";
   std::filesystem::remove_all(t.out_dir);
-  OursConfig agent;
+  PerObjectTd3Config agent;
   agent.actor.layer_norm = agent.critic.layer_norm = true;
   ReplayConfig replay;
   replay.n_step = 3;

@@ -46,7 +46,7 @@ TEST(InProcessTrainerTest, AShortRunTrainsAndWritesEveryKindOfMetric) {
   const std::string dir = ::testing::TempDir() + "/flatslide_trainer_test";
   std::filesystem::remove_all(dir);
   AppConfig app;
-  InProcessTrainer trainer(app, short_run(dir), OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer trainer(app, short_run(dir), PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   const EvalResult r = trainer.run();
   EXPECT_EQ(r.episodes, 2);
   EXPECT_GE(r.success_rate, 0.0);
@@ -71,7 +71,7 @@ TEST(InProcessTrainerTest, AShortRunTrainsAndWritesEveryKindOfMetric) {
 TEST(InProcessTrainerTest, SameSeedGivesTheSameRun) {
   auto weights_after_run = [](const std::string& dir) {
     AppConfig app;
-    InProcessTrainer trainer(app, short_run(dir), OursConfig{}, ObservationConfig{},
+    InProcessTrainer trainer(app, short_run(dir), PerObjectTd3Config{}, ObservationConfig{},
                              ReplayConfig{});
     trainer.run();
     std::vector<float> w;
@@ -106,18 +106,18 @@ TEST_P(ResumeTest, ResumedRunEndsExactlyLikeAnUninterruptedOne) {
   };
   TrainerConfig whole = short_run(base + "a");
   whole.checkpoint_every_steps = 0;
-  InProcessTrainer uninterrupted(app, whole, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer uninterrupted(app, whole, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   uninterrupted.run();
 
   TrainerConfig first = short_run(base + "b");
   first.env_steps = 100;  // stops at the first episode end after 100 steps
   {
-    InProcessTrainer part(app, first, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+    InProcessTrainer part(app, first, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
     part.run();
   }  // the process "dies" here; only the checkpoint survives
   TrainerConfig rest = short_run(base + "b");
   rest.resume = true;
-  InProcessTrainer resumed(app, rest, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer resumed(app, rest, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   resumed.run();
   EXPECT_EQ(resumed.agent().updates(), uninterrupted.agent().updates());
   EXPECT_EQ(actor_weights(resumed), actor_weights(uninterrupted));
@@ -131,7 +131,7 @@ TEST(InProcessTrainerTest, CurriculumDecidesTheObjectCounts) {
   std::filesystem::remove_all(t.out_dir);
   t.curriculum = true;
   t.objects = 7;  // ignored: the curriculum starts at 2 objects
-  InProcessTrainer trainer(AppConfig{}, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer trainer(AppConfig{}, t, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   trainer.run();
   std::ifstream in(t.out_dir + "/metrics.jsonl");
   int episodes = 0;
@@ -163,7 +163,7 @@ TEST(InProcessTrainerTest, DemoStartsWithoutCurriculumKeepTheObjectCount) {
     std::filesystem::remove_all(t.out_dir);
     t.objects = 3;
     t.demo_starts = on;
-    InProcessTrainer trainer(AppConfig{}, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+    InProcessTrainer trainer(AppConfig{}, t, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
     trainer.run();
     int demo = 0;
     const auto episodes = episode_starts(t.out_dir + "/metrics.jsonl");
@@ -196,7 +196,7 @@ TEST(InProcessTrainerTest, KeepsTheWeightsOfTheBestEvaluation) {
   t.eval_every_steps = 50;
   t.eval_episodes = 4;
   AppConfig app;
-  InProcessTrainer trainer(app, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer trainer(app, t, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   trainer.run();
   const BestResult best = trainer.best();
   ASSERT_GE(best.env_steps, 50);
@@ -216,7 +216,7 @@ TEST(InProcessTrainerTest, KeepsTheWeightsOfTheBestEvaluation) {
   EXPECT_EQ(steps, best.env_steps);
 
   TrainerConfig other = short_run(dir + "_reload");
-  InProcessTrainer reloaded(app, other, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer reloaded(app, other, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   reloaded.learner().load(dir + "/best/agent");
   const EvalResult again = reloaded.evaluate(t.eval_episodes, t.objects, t.targets, app.seed);
   EXPECT_DOUBLE_EQ(again.success_rate, best.eval_success_rate);
@@ -226,7 +226,7 @@ TEST(InProcessTrainerTest, ResumingWithoutACheckpointSaysSo) {
   TrainerConfig t = short_run(::testing::TempDir() + "/flatslide_trainer_none");
   std::filesystem::remove_all(t.out_dir);
   t.resume = true;
-  InProcessTrainer trainer(AppConfig{}, t, OursConfig{}, ObservationConfig{}, ReplayConfig{});
+  InProcessTrainer trainer(AppConfig{}, t, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
   try {
     trainer.run();
     FAIL() << "expected an error";

@@ -27,7 +27,7 @@
 #include "flatslide/app_config.h"
 #include "flatslide/curriculum.h"
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/protocol.h"
 #include "flatslide/replay_config.h"
 
@@ -53,7 +53,7 @@ std::string validate(const ActorConfig& config);
 
 // What the actor needs of the learner's configuration to act and record.
 struct ActorModel {
-  OursConfig agent;
+  PerObjectTd3Config agent;
   ObservationConfig observation;
   ReplayConfig replay;        // n_step and gamma of the recorded transitions
   CurriculumConfig curriculum;

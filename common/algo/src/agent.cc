@@ -1,12 +1,12 @@
-// Algorithm names, the agent factory, the Ours adapter's act (agent.h,
-// ours_learner.h).
+// Algorithm names, the agent factory, the PerObjectTd3Learner adapter's act (agent.h,
+// per_object_td3_learner.h).
 #include "flatslide/agent.h"
 
 #include <array>
 #include <stdexcept>
 
 #include "flatslide/arbitrary_td3_agent.h"
-#include "flatslide/ours_learner.h"
+#include "flatslide/per_object_td3_learner.h"
 #include "flatslide/pdqn_agent.h"
 #include "flatslide/qtd3_agent.h"
 
@@ -34,8 +34,8 @@ std::unique_ptr<Agent> make_agent(const AgentConfig& c, const ObservationConfig&
                                   const WorkspaceConfig& workspace, const TaskConfig& task,
                                   const PrimitiveConfig& bounds) {
   switch (c.algorithm) {
-    case Algorithm::kOurs:
-      return std::make_unique<OursLearner>(c.ours, observation, workspace, task, bounds);
+    case Algorithm::kPerObjectTd3:
+      return std::make_unique<PerObjectTd3Learner>(c.td3, observation, workspace, task, bounds);
     case Algorithm::kPdqn:
     case Algorithm::kMpdqn:
       return std::make_unique<PdqnAgent>(c, observation, workspace, task, bounds,
@@ -71,7 +71,7 @@ EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<S
   return t;
 }
 
-AgentAction OursLearner::act(const SlideEnv& env, const Exploration& explore,
+AgentAction PerObjectTd3Learner::act(const SlideEnv& env, const Exploration& explore,
                              std::mt19937_64& rng) {
   // As AgentPolicy::act.
   const int n = static_cast<int>(env.states().size());

@@ -21,7 +21,7 @@ ArbitraryTd3Agent::ArbitraryTd3Agent(const AgentConfig& c, const ObservationConf
                                      const PrimitiveConfig& bounds)
     : config_(c), bounds_(bounds), obs_(observation, workspace, task),
       flat_(obs_, c.baseline.max_objects) {
-  const OursConfig& o = c.ours;
+  const PerObjectTd3Config& o = c.td3;
   const bool ln = o.actor.layer_norm;
   const int dim = flat_.dim();
   actor_ = std::make_unique<td3::Net>(dim, c.baseline.actor_hidden, kAction, ln, o.actor_lr);
@@ -83,9 +83,9 @@ void ArbitraryTd3Agent::targets(const FlatBatch& b, std::mt19937_64& rng,
                                 std::vector<float>& y) {
   const int dim = flat_.dim();
   nn::Mat<float> a = squash(actor_target_->net.forward(b.s_next));
-  const double clip = config_.ours.target_noise_clip;
+  const double clip = config_.td3.target_noise_clip;
   const auto noise = [&] {
-    return float(std::clamp(config_.ours.target_noise * standard_normal(rng), -clip, clip));
+    return float(std::clamp(config_.td3.target_noise * standard_normal(rng), -clip, clip));
   };
   for (int j = 0; j < b.size(); ++j) {
     for (int r = 0; r < 3; ++r) a(r, j) = std::clamp(a(r, j) + noise(), -1.0f, 1.0f);
@@ -124,7 +124,7 @@ double ArbitraryTd3Agent::critic_step(const FlatBatch& b, const std::vector<floa
     if (i == 0) stats.q_mean = q.mean();
     loss += nn::mse_loss<float>(q, target, grad);
     q_[i]->net.backward(grad, /*need_dx=*/false);
-    const double norm = q_[i]->step(config_.ours.grad_clip);
+    const double norm = q_[i]->step(config_.td3.grad_clip);
     if (i == 0) stats.critic_grad_norm = norm;
   }
   return loss;
@@ -140,7 +140,7 @@ double ArbitraryTd3Agent::actor_step(const FlatBatch& b) {
   critic_view(a, in, dim);
   q_[0]->net.zero_grad();
   const auto q = q_[0]->net.forward(in);
-  const float reg = float(config_.ours.preact_penalty);
+  const float reg = float(config_.td3.preact_penalty);
   const double loss = -q.mean() + reg * u.squaredNorm() / n;
   const nn::Mat<float> dy = nn::Mat<float>::Constant(1, n, -1.0f / float(n));
   const nn::Mat<float> d_in = q_[0]->net.backward(dy, /*need_dx=*/true);
@@ -154,7 +154,7 @@ double ArbitraryTd3Agent::actor_step(const FlatBatch& b) {
   }
   actor_->net.backward(du, /*need_dx=*/false);
   q_[0]->net.zero_grad();  // the actor loss must not move the critic
-  actor_->step(config_.ours.grad_clip);
+  actor_->step(config_.td3.grad_clip);
   return loss;
 }
 
@@ -169,11 +169,11 @@ UpdateStats ArbitraryTd3Agent::update(const std::vector<Transition>& transitions
   stats.target_mean = y.empty() ? 0 : sum / y.size();
   stats.critic_loss = critic_step(batch_, y, stats);
   ++updates_;
-  if (updates_ % config_.ours.policy_delay == 0) {
+  if (updates_ % config_.td3.policy_delay == 0) {
     stats.actor_loss = actor_step(batch_);
     stats.actor_updated = true;
-    nn::soft_update(actor_target_->net, actor_->net, config_.ours.tau);
-    for (int i = 0; i < 2; ++i) nn::soft_update(q_target_[i]->net, q_[i]->net, config_.ours.tau);
+    nn::soft_update(actor_target_->net, actor_->net, config_.td3.tau);
+    for (int i = 0; i < 2; ++i) nn::soft_update(q_target_[i]->net, q_[i]->net, config_.td3.tau);
   }
   return stats;
 }

@@ -36,7 +36,7 @@ PdqnAgent::PdqnAgent(const AgentConfig& c, const ObservationConfig& observation,
                      const PrimitiveConfig& bounds, bool multipass)
     : config_(c), bounds_(bounds), multipass_(multipass), obs_(observation, workspace, task),
       flat_(obs_, c.baseline.max_objects), k_(c.baseline.max_objects) {
-  const OursConfig& o = c.ours;
+  const PerObjectTd3Config& o = c.td3;
   const BaselineConfig& bl = c.baseline;
   const bool ln = o.actor.layer_norm;
   const int q_in = flat_.dim() + kView * k_;
@@ -168,7 +168,7 @@ double PdqnAgent::critic_step(const FlatBatch& b, const std::vector<float>& y,
   }
   stats.q_mean = q_sum / n;
   q_->net.backward(dy, /*need_dx=*/false);
-  stats.critic_grad_norm = q_->step(config_.ours.grad_clip);
+  stats.critic_grad_norm = q_->step(config_.td3.grad_clip);
   return loss;
 }
 
@@ -194,7 +194,7 @@ double PdqnAgent::actor_step(const FlatBatch& b) {
   }
   const nn::Mat<float> d_in = q_->net.backward(dy, /*need_dx=*/true);
   const float count = std::max(1.0f, b.present.sum());
-  const float reg = float(config_.ours.preact_penalty);
+  const float reg = float(config_.td3.preact_penalty);
   nn::Mat<float> du = nn::Mat<float>::Zero(2 * k_, b.size());
   for (size_t i = 0; i < p.state.size(); ++i) {
     const int s = p.state[i];
@@ -218,7 +218,7 @@ double PdqnAgent::actor_step(const FlatBatch& b) {
   }
   actor_->net.backward(du, /*need_dx=*/false);
   q_->net.zero_grad();  // the actor loss must not move the Q-network
-  actor_->step(config_.ours.grad_clip);
+  actor_->step(config_.td3.grad_clip);
   return loss;
 }
 
@@ -236,8 +236,8 @@ UpdateStats PdqnAgent::update(const std::vector<Transition>& transitions, std::m
   stats.critic_loss = critic_step(batch_, y, stats);
   stats.actor_loss = actor_step(batch_);
   stats.actor_updated = true;
-  nn::soft_update(actor_target_->net, actor_->net, config_.ours.tau);
-  nn::soft_update(q_target_->net, q_->net, config_.ours.tau);
+  nn::soft_update(actor_target_->net, actor_->net, config_.td3.tau);
+  nn::soft_update(q_target_->net, q_->net, config_.td3.tau);
   ++updates_;
   return stats;
 }

@@ -20,12 +20,12 @@ std::vector<int> all_columns(int n) {
 QTd3Agent::QTd3Agent(const AgentConfig& c, const ObservationConfig& observation,
                      const WorkspaceConfig& workspace, const TaskConfig& task,
                      const PrimitiveConfig& bounds)
-    : config_(c.ours), obs_(observation, workspace, task),
-      td3_(obs_.object_dim(), c.ours, bounds),
-      psi_(obs_.object_dim(), 0, 1, c.ours.critic),
-      psi_target_(obs_.object_dim(), 0, 1, c.ours.critic),
-      psi_opt_(psi_, {c.ours.critic_lr}), builder_(obs_, td3_) {
-  psi_.init(c.ours.seed + 3);
+    : config_(c.td3), obs_(observation, workspace, task),
+      td3_(obs_.object_dim(), c.td3, bounds),
+      psi_(obs_.object_dim(), 0, 1, c.td3.critic),
+      psi_target_(obs_.object_dim(), 0, 1, c.td3.critic),
+      psi_opt_(psi_, {c.td3.critic_lr}), builder_(obs_, td3_) {
+  psi_.init(c.td3.seed + 3);
   psi_target_.soft_update_from(psi_, 1.0);
 }
 
@@ -51,7 +51,7 @@ AgentAction QTd3Agent::act(const SlideEnv& env, const Exploration& explore,
   if (explore.epsilon > 0 && uniform01(rng) < explore.epsilon) {
     best = slidable[uniform_index(rng, slidable.size())];
   }
-  const nn::Mat<float> a = OursAgent::squash(td3_.actor_.forward(xs, offsets, query_, empty_));
+  const nn::Mat<float> a = PerObjectTd3Agent::squash(td3_.actor_.forward(xs, offsets, query_, empty_));
   ActionChoice choice;
   choice.object = best;
   choice.a_d = a(0, best);
@@ -91,7 +91,7 @@ void QTd3Agent::targets(const AgentBatch& b, std::mt19937_64& rng, std::vector<f
   const int m = static_cast<int>(chosen.size());
   empty_.resize(0, m);
   nn::Mat<float> a =
-      OursAgent::squash(td3_.actor_target_.forward(b.x_next, b.offsets_next, chosen, empty_));
+      PerObjectTd3Agent::squash(td3_.actor_target_.forward(b.x_next, b.offsets_next, chosen, empty_));
   const double clip = config_.target_noise_clip;
   for (int i = 0; i < m; ++i) {
     const auto noise = [&] {

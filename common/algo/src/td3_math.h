@@ -2,7 +2,7 @@
 // units, the critic's view of an action, the chain rule back through it, and
 // a plain MLP with its Adam and checkpoint files.
 //
-// Action units (as OursAgent): a_d, a_theta in [-1, 1];
+// Action units (as PerObjectTd3Agent): a_d, a_theta in [-1, 1];
 //   d = d_min + (a_d + 1) / 2 (d_max - d_min)  (m),  theta = pi a_theta (rad).
 // Critics see (a_d, cos theta, sin theta), continuous across theta = +-pi.
 #pragma once

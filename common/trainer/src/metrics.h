@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 
 namespace flatslide {
 

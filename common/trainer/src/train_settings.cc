@@ -36,7 +36,7 @@ void read_widths(MapReader& r, std::string_view key, std::vector<int>& widths) {
   if (widths.empty()) n->fail("at least one width is required");
 }
 
-// Act-time search offsets (OursConfig::search_d), action units in (0, 2].
+// Act-time search offsets (PerObjectTd3Config::search_d), action units in (0, 2].
 void read_offsets(MapReader& r, std::string_view key, std::vector<double>& offsets) {
   auto n = r.get(key);
   if (!n) return;
@@ -102,7 +102,7 @@ void read_curriculum(const YamlNode& node, CurriculumConfig& c) {
 }
 
 void read_agent(const YamlNode& node, TrainSettings& s) {
-  OursConfig& a = s.agent;
+  PerObjectTd3Config& a = s.agent;
   MapReader r(node);
   if (auto n = r.get("algorithm")) {
     s.algorithm = static_cast<Algorithm>(
@@ -233,7 +233,7 @@ TrainSettings load_checkpoint_train_settings(const std::string& checkpoint_dir,
 std::string dump_train_settings(const TrainSettings& s) {
   std::ostringstream o;
   const TrainerConfig& t = s.trainer;
-  const OursConfig& a = s.agent;
+  const PerObjectTd3Config& a = s.agent;
   const ReplayConfig& r = s.replay;
   const auto d = [](double v) { return format_double(v); };
   o << "trainer:\n  env_steps: " << t.env_steps << "\n  wall_minutes: " << d(t.wall_minutes)

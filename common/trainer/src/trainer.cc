@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "flatslide/ours_learner.h"
+#include "flatslide/per_object_td3_learner.h"
 #include "flatslide/demo_start.h"
 #include "flatslide/expert.h"
 #include "flatslide/mixed_sampler.h"
@@ -280,9 +280,9 @@ void InProcessTrainer::Impl::progress(bool final) {
 }
 
 InProcessTrainer::InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer,
-                                   const OursConfig& agent, const ObservationConfig& observation,
+                                   const PerObjectTd3Config& agent, const ObservationConfig& observation,
                                    const ReplayConfig& replay)
-    : InProcessTrainer(app, trainer, AgentConfig{Algorithm::kOurs, agent, {}}, observation,
+    : InProcessTrainer(app, trainer, AgentConfig{Algorithm::kPerObjectTd3, agent, {}}, observation,
                        replay) {}
 
 InProcessTrainer::~InProcessTrainer() = default;
@@ -292,13 +292,13 @@ InProcessTrainer::InProcessTrainer(const AppConfig& app, const TrainerConfig& tr
                                    const ReplayConfig& replay)
     : impl_(std::make_unique<Impl>(app, trainer, agent, observation, replay)) {}
 
-OursAgent& InProcessTrainer::agent() {
-  auto* ours = dynamic_cast<OursLearner*>(impl_->agent.get());
-  if (ours == nullptr) {
+PerObjectTd3Agent& InProcessTrainer::agent() {
+  auto* td3 = dynamic_cast<PerObjectTd3Learner*>(impl_->agent.get());
+  if (td3 == nullptr) {
     throw std::logic_error("InProcessTrainer::agent(): the run's algorithm is " +
                            std::string(algorithm_name(impl_->agent->algorithm())));
   }
-  return ours->ours();
+  return td3->td3_agent();
 }
 
 Agent& InProcessTrainer::learner() { return *impl_->agent; }

@@ -19,7 +19,7 @@ struct Part {
   nn::Sequential<float>* net;
 };
 
-std::array<Part, 4> parts(OursAgent& agent) {
+std::array<Part, 4> parts(PerObjectTd3Agent& agent) {
   return {{{"actor.enc", &agent.actor().encoder()},
            {"actor.head", &agent.actor().head()},
            {"critic1.enc", &agent.critic(0).encoder()},
@@ -64,12 +64,12 @@ class BlobReader {
 };
 }  // namespace
 
-std::string weights_architecture(OursAgent& agent) {
+std::string weights_architecture(PerObjectTd3Agent& agent) {
   return "ours/v1;object_dim=" + std::to_string(agent.actor().object_dim()) +
          ";actor=" + agent.actor().describe() + ";critic1=" + agent.critic(0).describe();
 }
 
-protocol::WeightsPacket pack_weights(OursAgent& agent, uint64_t version) {
+protocol::WeightsPacket pack_weights(PerObjectTd3Agent& agent, uint64_t version) {
   protocol::WeightsPacket p;
   p.version = version;
   p.learner_updates = agent.updates();
@@ -89,7 +89,7 @@ protocol::WeightsPacket pack_weights(OursAgent& agent, uint64_t version) {
   return p;
 }
 
-void unpack_weights(const protocol::WeightsPacket& packet, OursAgent& agent) {
+void unpack_weights(const protocol::WeightsPacket& packet, PerObjectTd3Agent& agent) {
   if (const std::string why = protocol::validate(packet); !why.empty()) {
     throw nn::WeightsError("weights v" + std::to_string(packet.version) + ": " + why);
   }

@@ -18,7 +18,7 @@
 
 #include "flatslide/app_config.h"
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/protocol.h"
 
 namespace flatslide {
@@ -35,7 +35,7 @@ std::string validate(const EvaluatorConfig& config);
 class EvaluatorCore {
  public:
   // Loads the suites now: throws ConfigError naming a missing or bad file.
-  EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config, const OursConfig& agent,
+  EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config, const PerObjectTd3Config& agent,
                 const ObservationConfig& observation, const std::filesystem::path& out_dir);
   ~EvaluatorCore();
 

@@ -26,7 +26,7 @@
 #include "flatslide/app_config.h"
 #include "flatslide/curriculum.h"
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/protocol.h"
 #include "flatslide/replay_config.h"
 
@@ -48,7 +48,7 @@ struct LearnerConfig {
 std::string validate(const LearnerConfig& config);
 
 struct LearnerModel {
-  OursConfig agent;
+  PerObjectTd3Config agent;
   ObservationConfig observation;
   CurriculumConfig curriculum;
 };
@@ -98,7 +98,7 @@ class LearnerCore {
   // (-1 when none), for the progress line.
   double recent_success(int objects) const;
   const UpdateStats& last_update() const;
-  OursAgent& agent();
+  PerObjectTd3Agent& agent();
 
  private:
   struct Impl;

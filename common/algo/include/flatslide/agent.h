@@ -17,13 +17,13 @@
 
 #include "flatslide/env.h"
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/rollout.h"
 #include "flatslide/transition.h"
 
 namespace flatslide {
 
-enum class Algorithm { kOurs, kPdqn, kMpdqn, kQtd3, kArbitraryTd3 };
+enum class Algorithm { kPerObjectTd3, kPdqn, kMpdqn, kQtd3, kArbitraryTd3 };
 // "ours", "pdqn", "mpdqn", "qtd3", "arbitrary_td3" (the config and --algo names).
 std::string_view algorithm_name(Algorithm a);
 std::optional<Algorithm> parse_algorithm(std::string_view name);
@@ -35,7 +35,7 @@ inline constexpr const char* kAlgorithmNames = "ours, pdqn, mpdqn, qtd3, arbitra
 // masked out of every choice and every max; a state with more objects is an
 // error (std::invalid_argument). The SetNet-based agents (ours, Q-TD3) ignore
 // these. TD3 hyperparameters (rates, tau, delay, noise, clip, seed,
-// layer_norm, preact_penalty) come from OursConfig for every algorithm.
+// layer_norm, preact_penalty) come from PerObjectTd3Config for every algorithm.
 struct BaselineConfig {
   int max_objects = 9;                       // slots (the curriculum's maximum)
   std::vector<int> actor_hidden = {256, 256};   // widths, flat actor MLP
@@ -43,8 +43,8 @@ struct BaselineConfig {
 };
 
 struct AgentConfig {
-  Algorithm algorithm = Algorithm::kOurs;
-  OursConfig ours;          // the shared TD3 settings and the SetNet shapes
+  Algorithm algorithm = Algorithm::kPerObjectTd3;
+  PerObjectTd3Config td3;           // the shared TD3 settings and the SetNet shapes
   BaselineConfig baseline;
 };
 

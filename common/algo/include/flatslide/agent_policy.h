@@ -1,4 +1,4 @@
-// A learned OursAgent behind the Policy interface (expert/policy.h), so the
+// A learned PerObjectTd3Agent behind the Policy interface (expert/policy.h), so the
 // same rollout, evaluation and picture code serves every policy.
 #pragma once
 
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/policy.h"
 
 namespace flatslide {
@@ -14,7 +14,7 @@ namespace flatslide {
 class AgentPolicy : public Policy {
  public:
   // Greedy unless `explore` is non-zero. Neither reference is owned.
-  AgentPolicy(OursAgent& agent, ObservationBuilder& observations, Exploration explore = {})
+  AgentPolicy(PerObjectTd3Agent& agent, ObservationBuilder& observations, Exploration explore = {})
       : agent_(agent), obs_(observations), explore_(explore) {}
 
   void begin_episode(const SlideEnv& env, uint64_t episode_seed) override;
@@ -25,7 +25,7 @@ class AgentPolicy : public Policy {
   const ActionChoice& last_choice() const { return last_; }
 
  private:
-  OursAgent& agent_;
+  PerObjectTd3Agent& agent_;
   ObservationBuilder& obs_;
   Exploration explore_;
   std::mt19937_64 rng_{1};

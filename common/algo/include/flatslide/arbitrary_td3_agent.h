@@ -5,13 +5,13 @@
 // State: the flat padded state of flat_state.h (max_objects slots).
 // Action a = tanh(u) in (-1, 1)^4 = (a_cx, a_cy, a_d, a_theta):
 //   c_x = a_cx size_x / 2, c_y = a_cy size_y / 2 (m, table frame: the whole
-//   table top), d and theta as OursAgent's units.
+//   table top), d and theta as PerObjectTd3Agent's units.
 // Actor MLP(s) -> 4 (pre-activation penalty as ours); twin critics
 //   MLP([s; a_cx, a_cy, a_d, cos theta, sin theta]) -> 1.
 // TD3: y = r + discount * min_i Q'_i(s', clip(pi'(s') + clip(N(0, sigma),
 //   +-c))) (theta wrapped, the others clipped to [-1, 1]); critic loss at
 //   the executed action, actor loss -mean Q1(s, pi(s)), delayed actor and
-//   target updates, Polyak tau, gradient clipping: all OursConfig's values.
+//   target updates, Polyak tau, gradient clipping: all PerObjectTd3Config's values.
 // Exploration: with probability epsilon a uniformly random action, else
 //   Gaussian delta on all four units. Warm-up: uniformly random presses.
 // Slide transitions (expert demonstrations) are read as presses at the slid

@@ -6,14 +6,14 @@
 #include <vector>
 
 #include "flatslide/observation.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/transition.h"
 
 namespace flatslide {
 
 class BatchBuilder {
  public:
-  BatchBuilder(ObservationBuilder& observations, const OursAgent& agent)
+  BatchBuilder(ObservationBuilder& observations, const PerObjectTd3Agent& agent)
       : obs_(observations), agent_(agent) {}
   // Fills `out` (reusing its storage) from `transitions`.
   void build(const std::vector<Transition>& transitions, AgentBatch& out);
@@ -22,7 +22,7 @@ class BatchBuilder {
   void append_state(const StateRecord& state, std::vector<float>& cols, std::vector<int>& offsets);
 
   ObservationBuilder& obs_;
-  const OursAgent& agent_;
+  const PerObjectTd3Agent& agent_;
   std::vector<float> cols_, next_cols_;
 };
 

@@ -1,9 +1,9 @@
 // Q-filtered behaviour cloning (Nair et al. 2018, "Overcoming exploration in
-// reinforcement learning with demonstrations"), the term OursAgent adds to
-// its actor loss (ours_agent.h). Plain arrays, no networks: testable alone.
+// reinforcement learning with demonstrations"), the term PerObjectTd3Agent adds to
+// its actor loss (per_object_td3_agent.h). Plain arrays, no networks: testable alone.
 //
 // For sample b with policy action a_b = (a_d, a_theta) (action units,
-// ours_agent.h) at its executed object and stored action s_b:
+// per_object_td3_agent.h) at its executed object and stored action s_b:
 //   loss_b = [q_stored_b > q_policy_b] * ((a_d - s_d)^2 + |e^{i pi a_theta} - e^{i pi s_theta}|^2)
 // The angle term is 2 - 2 cos(pi (a_theta - s_theta)): zero at equal angles,
 // continuous across theta = +-pi. Total: weight / B * sum_b loss_b.

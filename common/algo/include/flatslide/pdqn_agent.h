@@ -3,7 +3,7 @@
 // padded state of flat_state.h (K = max_objects slots).
 //
 // Actor x(s): MLP(flat s) -> 2K pre-activations u; a = tanh(u) gives every
-//   slot's (a_d, a_theta) at once (units as OursAgent's), with the same
+//   slot's (a_d, a_theta) at once (units as PerObjectTd3Agent's), with the same
 //   pre-activation penalty preact_penalty * mean(u^2) over the real slots.
 // Q-network: MLP([flat s; p_1 ... p_K]) -> K values, p_j = (a_d, cos theta,
 //   sin theta) of slot j, zero for padded slots (so padding never moves a

@@ -3,7 +3,7 @@
 // Q_psi instead of by the critic Q_omega. Our reading of the paper's two
 // sentences, written down here:
 //   - pi(s, o^k) and the twin critics Q_omega_i(s, o^k, x^k) are exactly
-//     OursAgent's (same SetNets, units, actor loss over every slidable
+//     PerObjectTd3Agent's (same SetNets, units, actor loss over every slidable
 //     object, delay, smoothing, clipping); Q_omega is used for the actor's
 //     gradient and for its own TD target only, never to choose k.
 //   - Q_psi(s, o^k) is a SetNet with no action input (the critic's shape,
@@ -42,9 +42,9 @@ class QTd3Agent : public Agent {
                std::vector<float>& y_psi);
   double psi_step(const AgentBatch& b, const std::vector<float>& y);
 
-  OursConfig config_;
+  PerObjectTd3Config config_;
   ObservationBuilder obs_;
-  OursAgent td3_;  // pi and Q_omega with their targets and optimizers
+  PerObjectTd3Agent td3_;  // pi and Q_omega with their targets and optimizers
   SetNet psi_, psi_target_;
   SetNetAdam psi_opt_;
   BatchBuilder builder_;

@@ -2,7 +2,7 @@
 // default; the world - physics, task, reward, scenes - stays in
 // deploy/config/default.yaml). Sections: trainer, agent, replay,
 // observation; every key optional (absent keys keep the defaults of
-// TrainerConfig, OursConfig, ReplayConfig, ObservationConfig). Errors are
+// TrainerConfig, PerObjectTd3Config, ReplayConfig, ObservationConfig). Errors are
 // ConfigError naming file, line, key and the allowed range, like the app
 // config's. Reference: docs/learning.md.
 #pragma once
@@ -15,8 +15,8 @@ namespace flatslide {
 
 struct TrainSettings {
   TrainerConfig trainer;
-  OursConfig agent;               // section agent: the TD3 settings every algorithm uses
-  Algorithm algorithm = Algorithm::kOurs;  // agent.algorithm
+  PerObjectTd3Config agent;               // section agent: the TD3 settings every algorithm uses
+  Algorithm algorithm = Algorithm::kPerObjectTd3;  // agent.algorithm
   BaselineConfig baseline;        // agent.max_objects, agent.baseline_*_hidden
   AgentConfig agent_config() const { return {algorithm, agent, baseline}; }
   ReplayConfig replay;

@@ -22,7 +22,7 @@
 #include "flatslide/agent.h"
 #include "flatslide/app_config.h"
 #include "flatslide/curriculum.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/observation.h"
 #include "flatslide/replay_config.h"
 
@@ -99,7 +99,7 @@ struct BestResult {
 class InProcessTrainer {
  public:
   // The paper's method.
-  InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer, const OursConfig& agent,
+  InProcessTrainer(const AppConfig& app, const TrainerConfig& trainer, const PerObjectTd3Config& agent,
                    const ObservationConfig& observation, const ReplayConfig& replay);
   // Any algorithm (agent.h). Throws std::invalid_argument when a scene can
   // have more objects than a flat baseline's max_objects.
@@ -116,7 +116,7 @@ class InProcessTrainer {
   // Greedy evaluation on every scene of a suite file.
   EvalResult evaluate_suite(const std::string& path);
   // The paper's agent; throws std::logic_error when another algorithm runs.
-  OursAgent& agent();
+  PerObjectTd3Agent& agent();
   // The agent of whichever algorithm runs.
   Agent& learner();
   // Writes a checkpoint now (see TrainerConfig::checkpoint_every_steps).

@@ -1,6 +1,6 @@
 // The weights topic's payload: the networks an actor, the evaluator and the
 // robot bridge need to act (the policy pi and the first critic Q1, which
-// picks k* = argmax_k Q1), packed from and into an OursAgent.
+// picks k* = argmax_k Q1), packed from and into an PerObjectTd3Agent.
 //
 // Blob layout (all integers little-endian):
 //   "FSWTS" (5 bytes), u32 blob version (1), u32 part count,
@@ -14,22 +14,22 @@
 #include <stdexcept>
 #include <string>
 
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 #include "flatslide/protocol.h"
 
 namespace flatslide {
 
 // The architecture id a receiver compares with its own: the algorithm, the
 // object dimension and every part's describe().
-std::string weights_architecture(OursAgent& agent);
+std::string weights_architecture(PerObjectTd3Agent& agent);
 
 // A packet of version `version` (checksum filled in).
-protocol::WeightsPacket pack_weights(OursAgent& agent, uint64_t version);
+protocol::WeightsPacket pack_weights(PerObjectTd3Agent& agent, uint64_t version);
 
 // Loads a packet's networks into `agent` (all or nothing). Throws
 // nn::WeightsError naming the problem: a failed validate(), an
 // architecture that differs from the agent's, a malformed blob, a part
 // missing or failing its own checks (NaN/Inf values included).
-void unpack_weights(const protocol::WeightsPacket& packet, OursAgent& agent);
+void unpack_weights(const protocol::WeightsPacket& packet, PerObjectTd3Agent& agent);
 
 }  // namespace flatslide

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "flatslide/masks.h"
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 
 namespace flatslide {
 namespace {
@@ -42,10 +42,10 @@ AgentBatch synthetic_batch(int size, uint64_t seed) {
   return b;
 }
 
-TEST(OursAgentTest, SameSeedGivesBitIdenticalWeightsAfterUpdates) {
+TEST(PerObjectTd3AgentTest, SameSeedGivesBitIdenticalWeightsAfterUpdates) {
   const AgentBatch batch = synthetic_batch(32, 5);
   auto run = [&] {
-    OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{});
+    PerObjectTd3Agent agent(kDim, PerObjectTd3Config{}, PrimitiveConfig{});
     std::mt19937_64 rng(9);
     for (int i = 0; i < 6; ++i) agent.update(batch, rng);
     std::vector<float> w;
@@ -56,14 +56,14 @@ TEST(OursAgentTest, SameSeedGivesBitIdenticalWeightsAfterUpdates) {
   EXPECT_EQ(run(), run());
 }
 
-TEST(OursAgentTest, CriticFitsTerminalRewards) {
+TEST(PerObjectTd3AgentTest, CriticFitsTerminalRewards) {
   // All transitions terminal: the critic's target is the reward itself.
   AgentBatch batch = synthetic_batch(64, 7);
   for (float& d : batch.discount) d = 0;
   for (bool displacement : {false, true}) {
-    OursConfig config;
+    PerObjectTd3Config config;
     config.critic_displacement = displacement;
-    OursAgent agent(kDim, config, PrimitiveConfig{});
+    PerObjectTd3Agent agent(kDim, config, PrimitiveConfig{});
     std::mt19937_64 rng(1);
     const double first = agent.update(batch, rng).critic_loss;
     double last = first;
@@ -72,8 +72,8 @@ TEST(OursAgentTest, CriticFitsTerminalRewards) {
   }
 }
 
-TEST(OursAgentTest, ActionsMapToTheConfiguredBoundsAndBack) {
-  OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{0.01, 0.15});
+TEST(PerObjectTd3AgentTest, ActionsMapToTheConfiguredBoundsAndBack) {
+  PerObjectTd3Agent agent(kDim, PerObjectTd3Config{}, PrimitiveConfig{0.01, 0.15});
   ActionChoice c;
   c.object = 2;
   c.a_d = 1.0f;
@@ -87,8 +87,8 @@ TEST(OursAgentTest, ActionsMapToTheConfiguredBoundsAndBack) {
   EXPECT_NEAR(a_theta, -0.5, 1e-6);  // 3 pi / 2 wraps to -pi / 2
 }
 
-TEST(OursAgentTest, ActPicksOnlySlidableObjects) {
-  OursAgent agent(kDim, OursConfig{}, PrimitiveConfig{});
+TEST(PerObjectTd3AgentTest, ActPicksOnlySlidableObjects) {
+  PerObjectTd3Agent agent(kDim, PerObjectTd3Config{}, PrimitiveConfig{});
   std::vector<float> x(3 * kDim, 0.1f);
   for (int j = 0; j < 3; ++j) x[j * kDim + kFeatReachRatio] = 0.5f;
   x[0 * kDim + kFeatFell] = 1.0f;   // fallen
@@ -104,7 +104,7 @@ TEST(OursAgentTest, ActPicksOnlySlidableObjects) {
 }
 
 // min(Q1, Q2) of one object's action, one critic query at a time.
-float twin_min(OursAgent& agent, const std::vector<float>& x, int n, int k, float a_d,
+float twin_min(PerObjectTd3Agent& agent, const std::vector<float>& x, int n, int k, float a_d,
                float a_theta) {
   const Eigen::Map<const nn::Mat<float>> xs(x.data(), kDim, n);
   nn::Mat<float> extra(3, 1);
@@ -119,11 +119,11 @@ float twin_min(OursAgent& agent, const std::vector<float>& x, int n, int k, floa
 // object and action are the best candidate by min(Q1, Q2) over every
 // object's grid around its proposal, with a_d clamped and a_theta wrapped
 // (offsets this large reach both), and never worse than the proposal itself.
-TEST(OursAgentTest, ActTimeSearchPicksTheBestCandidateOfTheGrid) {
-  OursConfig config;
+TEST(PerObjectTd3AgentTest, ActTimeSearchPicksTheBestCandidateOfTheGrid) {
+  PerObjectTd3Config config;
   config.search_d = {0.5, 1.5};
   config.search_theta = {0.9};
-  OursAgent agent(kDim, config, PrimitiveConfig{});
+  PerObjectTd3Agent agent(kDim, config, PrimitiveConfig{});
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<float> u(-1, 1);
   const int n = 4;
@@ -169,7 +169,7 @@ namespace {
 // per state, feature 0 is a number c in [-0.8, 0.8], the reward of action
 // (a_d, a_theta) is -|a_d - c| - |a_theta - c / 2| and every step ends the
 // episode. The greedy actor must learn a_d = c and a_theta = c / 2.
-TEST(OursAgentTest, ActorLearnsABanditWhoseBestActionFollowsAFeature) {
+TEST(PerObjectTd3AgentTest, ActorLearnsABanditWhoseBestActionFollowsAFeature) {
   std::mt19937_64 rng(11);
   auto u = [&] { return float((rng() >> 11) * 0x1.0p-53) * 2 - 1; };
   auto column = [&](float c, float* col) {
@@ -177,10 +177,10 @@ TEST(OursAgentTest, ActorLearnsABanditWhoseBestActionFollowsAFeature) {
     col[0] = c;
     col[kFeatReachRatio] = 0.5f;
   };
-  OursConfig config;
+  PerObjectTd3Config config;
   config.actor_lr = 1e-3;
   config.critic_lr = 1e-3;
-  OursAgent agent(kDim, config, PrimitiveConfig{});
+  PerObjectTd3Agent agent(kDim, config, PrimitiveConfig{});
   const int b = 64;
   AgentBatch batch;
   batch.offsets.resize(b + 1);
@@ -221,7 +221,7 @@ TEST(OursAgentTest, ActorLearnsABanditWhoseBestActionFollowsAFeature) {
 namespace flatslide {
 namespace {
 
-std::vector<float> all_weights(OursAgent& a) {
+std::vector<float> all_weights(PerObjectTd3Agent& a) {
   std::vector<float> w;
   for (SetNet* n : {&a.actor(), &a.critic(0), &a.critic(1)}) {
     for (const auto& p : n->params()) w.insert(w.end(), p.data, p.data + p.size);
@@ -229,15 +229,15 @@ std::vector<float> all_weights(OursAgent& a) {
   return w;
 }
 
-TEST(OursAgentTest, CheckpointRoundTripContinuesTrainingIdentically) {
+TEST(PerObjectTd3AgentTest, CheckpointRoundTripContinuesTrainingIdentically) {
   const AgentBatch batch = synthetic_batch(16, 3);
   const std::filesystem::path dir = ::testing::TempDir() + "/flatslide_agent_ckpt";
   std::filesystem::remove_all(dir);
-  OursAgent original(kDim, OursConfig{}, PrimitiveConfig{});
+  PerObjectTd3Agent original(kDim, PerObjectTd3Config{}, PrimitiveConfig{});
   std::mt19937_64 rng(4);
   for (int i = 0; i < 5; ++i) original.update(batch, rng);
   original.save(dir);
-  OursAgent restored(kDim, [] { OursConfig c; c.seed = 99; return c; }(), PrimitiveConfig{});
+  PerObjectTd3Agent restored(kDim, [] { PerObjectTd3Config c; c.seed = 99; return c; }(), PrimitiveConfig{});
   restored.load(dir);
   EXPECT_EQ(restored.updates(), 5);
   EXPECT_EQ(all_weights(restored), all_weights(original));
@@ -249,18 +249,18 @@ TEST(OursAgentTest, CheckpointRoundTripContinuesTrainingIdentically) {
   EXPECT_EQ(all_weights(restored), all_weights(original));
 }
 
-TEST(OursAgentTest, CheckpointOfAnotherArchitectureIsRefused) {
+TEST(PerObjectTd3AgentTest, CheckpointOfAnotherArchitectureIsRefused) {
   const std::filesystem::path dir = ::testing::TempDir() + "/flatslide_agent_ckpt_arch";
   std::filesystem::remove_all(dir);
-  OursAgent small(kDim, OursConfig{}, PrimitiveConfig{});
+  PerObjectTd3Agent small(kDim, PerObjectTd3Config{}, PrimitiveConfig{});
   small.save(dir);
-  OursConfig wide;
+  PerObjectTd3Config wide;
   wide.critic.encoder = {64, 64};
-  OursAgent other(kDim, wide, PrimitiveConfig{});
+  PerObjectTd3Agent other(kDim, wide, PrimitiveConfig{});
   EXPECT_THROW(other.load(dir), std::runtime_error);
-  OursConfig displaced;  // critics with 9 action rows instead of 3
+  PerObjectTd3Config displaced;  // critics with 9 action rows instead of 3
   displaced.critic_displacement = true;
-  OursAgent third(kDim, displaced, PrimitiveConfig{});
+  PerObjectTd3Agent third(kDim, displaced, PrimitiveConfig{});
   EXPECT_THROW(third.load(dir), std::runtime_error);
 }
 

@@ -1,8 +1,8 @@
-// The paper's method behind the Agent interface (agent.h): an OursAgent with
+// The paper's method behind the Agent interface (agent.h): an PerObjectTd3Agent with
 // its own ObservationBuilder and BatchBuilder. Acting and updating are those
-// of AgentPolicy + BatchBuilder + OursAgent::update, call for call, so a run
+// of AgentPolicy + BatchBuilder + PerObjectTd3Agent::update, call for call, so a run
 // through this adapter equals one through those classes; the checkpoint is
-// OursAgent::save's (unchanged layout).
+// PerObjectTd3Agent::save's (unchanged layout).
 #pragma once
 
 #include "flatslide/agent.h"
@@ -10,15 +10,15 @@
 
 namespace flatslide {
 
-class OursLearner : public Agent {
+class PerObjectTd3Learner : public Agent {
  public:
-  OursLearner(const OursConfig& config, const ObservationConfig& observation,
+  PerObjectTd3Learner(const PerObjectTd3Config& config, const ObservationConfig& observation,
               const WorkspaceConfig& workspace, const TaskConfig& task,
               const PrimitiveConfig& bounds)
       : obs_(observation, workspace, task), agent_(obs_.object_dim(), config, bounds),
         builder_(obs_, agent_) {}
 
-  Algorithm algorithm() const override { return Algorithm::kOurs; }
+  Algorithm algorithm() const override { return Algorithm::kPerObjectTd3; }
   AgentAction act(const SlideEnv& env, const Exploration& explore,
                   std::mt19937_64& rng) override;
   UpdateStats update(const std::vector<Transition>& batch, std::mt19937_64& rng) override {
@@ -29,12 +29,12 @@ class OursLearner : public Agent {
   void load(const std::filesystem::path& dir) override { agent_.load(dir); }
   int64_t updates() const override { return agent_.updates(); }
 
-  OursAgent& ours() { return agent_; }
+  PerObjectTd3Agent& td3_agent() { return agent_; }
   ObservationBuilder& observations() { return obs_; }
 
  private:
   ObservationBuilder obs_;
-  OursAgent agent_;
+  PerObjectTd3Agent agent_;
   BatchBuilder builder_;
   AgentBatch batch_;
   std::vector<float> columns_;

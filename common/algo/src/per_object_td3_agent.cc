@@ -1,4 +1,4 @@
-#include "flatslide/ours_agent.h"
+#include "flatslide/per_object_td3_agent.h"
 
 #include <cmath>
 #include <fstream>
@@ -24,7 +24,7 @@ std::vector<int> all_columns(int n) {
 }
 }  // namespace
 
-OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveConfig& bounds)
+PerObjectTd3Agent::PerObjectTd3Agent(int object_dim, const PerObjectTd3Config& config, const PrimitiveConfig& bounds)
     : config_(config),
       bounds_(bounds),
       object_dim_(object_dim),
@@ -46,10 +46,10 @@ OursAgent::OursAgent(int object_dim, const OursConfig& config, const PrimitiveCo
   q2_target_.soft_update_from(q2_, 1.0);
 }
 
-nn::Mat<float> OursAgent::squash(const nn::CRef<float>& u) { return u.array().tanh().matrix(); }
+nn::Mat<float> PerObjectTd3Agent::squash(const nn::CRef<float>& u) { return u.array().tanh().matrix(); }
 
 
-ActionChoice OursAgent::act(const float* x, int n, const Exploration& explore,
+ActionChoice PerObjectTd3Agent::act(const float* x, int n, const Exploration& explore,
                             std::mt19937_64& rng) {
   ActionChoice c;
   if (n <= 0) return c;
@@ -100,7 +100,7 @@ std::vector<float> symmetric(const std::vector<double>& offsets) {
 }
 }  // namespace
 
-void OursAgent::search_around(const nn::CRef<float>& x, const std::vector<int>& offsets,
+void PerObjectTd3Agent::search_around(const nn::CRef<float>& x, const std::vector<int>& offsets,
                               const std::vector<int>& slidable, nn::Mat<float>& a,
                               std::vector<float>& score) {
   const std::vector<float> sd = symmetric(config_.search_d);
@@ -136,18 +136,18 @@ void OursAgent::search_around(const nn::CRef<float>& x, const std::vector<int>& 
   }
 }
 
-SlideAction OursAgent::to_slide(const ActionChoice& c) const {
+SlideAction PerObjectTd3Agent::to_slide(const ActionChoice& c) const {
   const double d = bounds_.d_min + 0.5 * (c.a_d + 1.0) * (bounds_.d_max - bounds_.d_min);
   return {c.object, d, std::numbers::pi * c.a_theta};
 }
 
-void OursAgent::encode(double distance, double angle, float& a_d, float& a_theta) const {
+void PerObjectTd3Agent::encode(double distance, double angle, float& a_d, float& a_theta) const {
   const double span = bounds_.d_max - bounds_.d_min;
   a_d = span > 0 ? float(std::clamp(2 * (distance - bounds_.d_min) / span - 1, -1.0, 1.0)) : 0.f;
   a_theta = wrap_unit(float(angle / std::numbers::pi));
 }
 
-void OursAgent::target_values(const AgentBatch& b, std::mt19937_64& rng,
+void PerObjectTd3Agent::target_values(const AgentBatch& b, std::mt19937_64& rng,
                               std::vector<float>& y) {
   const int n = static_cast<int>(b.x_next.cols());
   query_ = all_columns(n);
@@ -176,7 +176,7 @@ void OursAgent::target_values(const AgentBatch& b, std::mt19937_64& rng,
   }
 }
 
-double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
+double PerObjectTd3Agent::critic_step(const AgentBatch& b, const std::vector<float>& y,
                               UpdateStats& stats) {
   critic_in_.build(b.action, b.x, b.executed, extra_);
   const Eigen::Map<const nn::Mat<float>> target(y.data(), 1, b.size());
@@ -199,7 +199,7 @@ double OursAgent::critic_step(const AgentBatch& b, const std::vector<float>& y,
   return loss;
 }
 
-double OursAgent::clone_step(const AgentBatch& b, const nn::Mat<float>& a,
+double PerObjectTd3Agent::clone_step(const AgentBatch& b, const nn::Mat<float>& a,
                              const nn::CRef<float>& q, nn::Mat<float>& d_a,
                              UpdateStats& stats) {
   if (config_.bc_weight <= 0 || b.size() == 0 || q_data_.size() != size_t(b.size())) return 0;
@@ -221,7 +221,7 @@ double OursAgent::clone_step(const AgentBatch& b, const nn::Mat<float>& a,
   return r.loss;
 }
 
-double OursAgent::actor_step(const AgentBatch& b, UpdateStats& stats) {
+double PerObjectTd3Agent::actor_step(const AgentBatch& b, UpdateStats& stats) {
   query_.clear();
   position_.assign(b.x.cols(), -1);
   for (int j = 0; j < b.x.cols(); ++j) {
@@ -259,7 +259,7 @@ double OursAgent::actor_step(const AgentBatch& b, UpdateStats& stats) {
   return loss;
 }
 
-UpdateStats OursAgent::update(const AgentBatch& b, std::mt19937_64& rng) {
+UpdateStats PerObjectTd3Agent::update(const AgentBatch& b, std::mt19937_64& rng) {
   UpdateStats stats;
   std::vector<float> y;
   target_values(b, rng, y);
@@ -278,7 +278,7 @@ UpdateStats OursAgent::update(const AgentBatch& b, std::mt19937_64& rng) {
   return stats;
 }
 
-void OursAgent::save(const std::filesystem::path& dir) {
+void PerObjectTd3Agent::save(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   save_set_net(dir, "actor", actor_, &actor_opt_);
   save_set_net(dir, "critic1", q1_, &critic1_opt_);
@@ -289,7 +289,7 @@ void OursAgent::save(const std::filesystem::path& dir) {
   std::ofstream(dir / "agent.txt") << "updates " << updates_ << "\n";
 }
 
-void OursAgent::load(const std::filesystem::path& dir) {
+void PerObjectTd3Agent::load(const std::filesystem::path& dir) {
   std::ifstream in(dir / "agent.txt");
   std::string key;
   int64_t updates = -1;

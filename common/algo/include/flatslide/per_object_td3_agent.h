@@ -62,7 +62,7 @@ struct AgentBatch {
   int size() const { return static_cast<int>(reward.size()); }
 };
 
-struct OursConfig {
+struct PerObjectTd3Config {
   // The actor's head is linear; the agent squashes it, a = tanh(u), and adds
   // preact_penalty * mean(u^2) to the actor loss so u stays where tanh has a
   // gradient (a saturated tanh froze d at d_min in early runs).
@@ -129,9 +129,9 @@ struct UpdateStats {
   bool actor_updated = false;
 };
 
-class OursAgent {
+class PerObjectTd3Agent {
  public:
-  OursAgent(int object_dim, const OursConfig& config, const PrimitiveConfig& bounds);
+  PerObjectTd3Agent(int object_dim, const PerObjectTd3Config& config, const PrimitiveConfig& bounds);
 
   // x: object_dim x n columns of one state (observation.h).
   ActionChoice act(const float* x, int n, const Exploration& explore, std::mt19937_64& rng);
@@ -164,14 +164,14 @@ class OursAgent {
   // d_a for the executed objects; returns the term's loss.
   double clone_step(const AgentBatch& b, const nn::Mat<float>& a, const nn::CRef<float>& q,
                     nn::Mat<float>& d_a, UpdateStats& stats);
-  // Act-time search (OursConfig::search_d): replaces a's columns of the
+  // Act-time search (PerObjectTd3Config::search_d): replaces a's columns of the
   // `slidable` objects by their best candidate, and score[j] by its
   // min(Q1, Q2).
   void search_around(const nn::CRef<float>& x, const std::vector<int>& offsets,
                      const std::vector<int>& slidable, nn::Mat<float>& a,
                      std::vector<float>& score);
 
-  OursConfig config_;
+  PerObjectTd3Config config_;
   PrimitiveConfig bounds_;
   int object_dim_;
   CriticInput critic_in_;
