@@ -53,8 +53,8 @@ set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")
 set(components
     idl common/geometry common/scene common/config common/task common/sim
     common/masks common/nn common/env common/scenegen common/render common/expert
-    common/replay common/algo common/trainer common/curriculum common/protocol common/transport
-    common/weights actor replay learner evaluator common/cluster tools bench)
+    common/replay common/recorder common/algo common/trainer common/curriculum common/protocol common/transport
+    common/weights common/process actor replay learner evaluator cluster tools bench)
 if(FLATSLIDE_ONLY)
   set(components ${FLATSLIDE_ONLY})
 endif()

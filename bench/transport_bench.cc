@@ -33,7 +33,7 @@
 //     distribution seen by an actor (write() + validate + serialisation,
 //     and the replay process competing for the same cores).
 //   weights_latency_ms_p50 / _p99: the default weights packet
-//     (pack_weights of an PerObjectTd3Agent built like the learner's default:
+//     (pack_weights of a PerObjectTd3Learner built like the learner's default:
 //     ObservationBuilder(ObservationConfig{}, workspace, task).object_dim(),
 //     PerObjectTd3Config{}, app.sim.primitive; blob size printed) published
 //     --packets times at 10 Hz by one forked process to --subscribers

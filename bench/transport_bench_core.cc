@@ -130,6 +130,12 @@ ReplayConfig actor_replay_config(const ActorModel& model) {
   return rc;
 }
 
+// The default agent (the paper's method, default networks and observation).
+std::unique_ptr<Agent> default_agent(const AppConfig& app) {
+  return make_agent(AgentConfig{}, ObservationConfig{}, app.sim.workspace, app.task,
+                    app.sim.primitive);
+}
+
 constexpr int kChunkSteps = 100;  // the two actor runs alternate in chunks of this many steps
 
 // The in-process actor: batches straight into a ReplayService here.
@@ -142,7 +148,7 @@ struct InProcessActor {
   protocol::EpisodeResult e;
 
   explicit InProcessActor(const AppConfig& app)
-      : actor(app, bench_actor_config(), model, /*incarnation=*/1),
+      : actor(app, bench_actor_config(), model, default_agent(app), /*incarnation=*/1),
         service(actor_replay_config(model), ReplayServiceConfig{}) {}
 
   void run_chunk(int steps) {
@@ -166,7 +172,7 @@ struct InProcessActor {
 // The forked actor: waits for the replay, then runs the chunks the driver
 // asks for (a step count; 0 ends), answering each with its seconds.
 int dds_actor(const AppConfig& app, const TransportConfig& config, int from, int to) {
-  ActorCore actor(app, bench_actor_config(), ActorModel{}, /*incarnation=*/1);
+  ActorCore actor(app, bench_actor_config(), ActorModel{}, default_agent(app), /*incarnation=*/1);
   Node node(config, "bench-actor");
   auto transitions = node.transitions_writer();
   auto episodes = node.episodes_writer();

@@ -13,8 +13,7 @@
 #include <vector>
 
 #include "flatslide/app_config.h"
-#include "flatslide/observation.h"
-#include "flatslide/per_object_td3_agent.h"
+#include "flatslide/per_object_td3_learner.h"
 #include "flatslide/weights_codec.h"
 #include "transport_bench_phases.h"
 
@@ -62,8 +61,8 @@ int weights_subscriber(const TransportConfig& config, const Options& o, int inde
 
 int weights_publisher(const TransportConfig& config, const Options& o, int from, int to) {
   const AppConfig app = load_app_config(default_app_config_path());
-  const ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
-  PerObjectTd3Agent agent(obs.object_dim(), PerObjectTd3Config{}, app.sim.primitive);
+  PerObjectTd3Learner agent(PerObjectTd3Config{}, ObservationConfig{}, app.sim.workspace, app.task,
+                            app.sim.primitive);
   protocol::WeightsPacket p = pack_weights(agent, 1);
   Node node(config, "bench-weights");
   auto writer = node.weights_writer();

@@ -8,6 +8,7 @@
 
 #include "flatslide/cluster_config.h"
 #include "flatslide/process.h"
+#include "flatslide/process_main.h"
 
 namespace flatslide {
 namespace {

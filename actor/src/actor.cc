@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "flatslide/agent_policy.h"
 #include "flatslide/demo_start.h"
 #include "flatslide/expert.h"
 #include "flatslide/nn/serialize.h"
@@ -40,10 +39,9 @@ struct ActorCore::Impl {
   uint64_t incarnation;
   uint64_t seed;  // AppConfig::seed + id
   SlideEnv env;
-  ObservationBuilder obs;
-  PerObjectTd3Agent agent;
-  AgentPolicy learned;
-  RandomPolicy random;
+  std::unique_ptr<Agent> agent;
+  std::mt19937_64 act_rng;  // the agent's exploration draws, reseeded per episode
+  RandomPolicy random;      // until the first weights (the agent's own random_action first)
   ScriptedExpert expert;
   EpisodeRecorder recorder;
   CurriculumController curriculum;
@@ -59,15 +57,19 @@ struct ActorCore::Impl {
   std::deque<protocol::TransitionBatch> batches;
   std::deque<protocol::EpisodeResult> results;
 
-  Impl(const AppConfig& a, const ActorConfig& c, const ActorModel& m, uint64_t inc)
+  Impl(const AppConfig& a, const ActorConfig& c, const ActorModel& m, std::unique_ptr<Agent> ag,
+       uint64_t inc)
       : app(a), config(checked(c)), incarnation(inc), seed(a.seed + c.id),
-        env(EnvConfig{a.sim, a.task, a.reward}),
-        obs(m.observation, a.sim.workspace, a.task),
-        agent(obs.object_dim(), m.agent, a.sim.primitive), learned(agent, obs),
-        random(seed), recorder(m.replay.n_step, m.replay.gamma),
-        curriculum(m.curriculum, seed) {}
+        env(EnvConfig{a.sim, a.task, a.reward}), agent(std::move(ag)), random(seed),
+        recorder(m.replay.n_step, m.replay.gamma), curriculum(m.curriculum, seed) {
+    if (!agent) throw std::invalid_argument("ActorCore: no agent");
+  }
 
-  Policy& policy() { return weights_version > 0 ? static_cast<Policy&>(learned) : random; }
+  AgentAction choose() {
+    if (weights_version > 0) return agent->act(env, exploration(), act_rng);
+    if (auto a = agent->random_action(env, act_rng)) return *a;
+    return {random.act(env), std::nullopt};
+  }
 
   Exploration exploration() const {
     if (greedy) return {0, 0};
@@ -98,7 +100,9 @@ void ActorCore::Impl::begin_episode() {
   greedy = config.curriculum && config.greedy_every > 0 && !demo_start && weights_version > 0 &&
            episodes % config.greedy_every == 0;
   recorder.begin(env, {static_cast<uint64_t>(episodes), static_cast<int>(config.id), demo_start});
-  policy().begin_episode(env, derive_seed(seed + 1, static_cast<uint64_t>(episodes)));
+  const uint64_t act_seed = derive_seed(seed + 1, static_cast<uint64_t>(episodes));
+  act_rng.seed(act_seed);
+  random.begin_episode(env, act_seed);
   episode_return = 0;
   in_episode = true;
 }
@@ -137,18 +141,21 @@ void ActorCore::Impl::flush_batch() {
 }
 
 ActorCore::ActorCore(const AppConfig& app, const ActorConfig& config, const ActorModel& model,
-                     uint64_t incarnation)
-    : impl_(std::make_unique<Impl>(app, config, model, incarnation)) {}
+                     std::unique_ptr<Agent> agent, uint64_t incarnation)
+    : impl_(std::make_unique<Impl>(app, config, model, std::move(agent), incarnation)) {}
 
 ActorCore::~ActorCore() = default;
 
 void ActorCore::step() {
   Impl& s = *impl_;
   if (!s.in_episode) s.begin_episode();
-  s.learned.set_exploration(s.exploration());
-  const SlideAction a = s.policy().act(s.env);
-  const StepResult r = s.env.step(a);
-  s.recorder.observe(a, r);
+  const AgentAction a = s.choose();
+  const StepResult r = step_env(s.env, a);
+  if (a.press) {
+    s.recorder.observe(*a.press, r);
+  } else {
+    s.recorder.observe(a.slide, r);
+  }
   s.episode_return += r.reward.total;
   ++s.env_steps;
   for (Transition& t : s.recorder.transitions()) s.filling.push_back(std::move(t));
@@ -159,7 +166,7 @@ void ActorCore::step() {
 
 bool ActorCore::set_weights(const protocol::WeightsPacket& packet, std::string* error) {
   try {
-    unpack_weights(packet, impl_->agent);
+    unpack_weights(packet, *impl_->agent);
   } catch (const nn::WeightsError& e) {
     if (error) *error = e.what();
     return false;

@@ -6,6 +6,7 @@
 
 #include "flatslide/cluster_config.h"
 #include "flatslide/process.h"
+#include "flatslide/process_main.h"
 
 namespace flatslide {
 namespace {
@@ -31,7 +32,7 @@ struct ActorProcess {
 
   ActorProcess(ClusterSettings settings, uint32_t id)
       : s(std::move(settings)), who("actor" + std::to_string(id)),
-        node(s.cluster.transport, who), core(s.app, actor_config(id), model(), incarnation),
+        node(s.cluster.transport, who), core(s.app, actor_config(id), model(), make_configured_agent(s), incarnation),
         transitions(node.transitions_writer()), episodes(node.episodes_writer()),
         weights(node.weights_reader()), curriculum(node.curriculum_reader()),
         status(node.status_reader()),
@@ -43,7 +44,7 @@ struct ActorProcess {
     return c;
   }
   ActorModel model() const {
-    return {s.train.agent, s.train.observation, s.replay, s.train.trainer.curriculum_config};
+    return {s.replay, s.train.trainer.curriculum_config};
   }
 
   void poll() {

@@ -6,5 +6,5 @@ add_library(flatslide_algo src/observation.cc src/set_net.cc src/per_object_td3_
   src/qtd3_agent.cc src/arbitrary_td3_agent.cc)
 target_include_directories(flatslide_algo PUBLIC include PRIVATE src)
 target_link_libraries(flatslide_algo PUBLIC flatslide_nn flatslide_masks flatslide_sim
-  flatslide_replay flatslide_expert
+  flatslide_replay flatslide_recorder flatslide_expert
   PRIVATE flatslide_warnings)

@@ -7,14 +7,10 @@ add_library(flatslide_config
   src/app_config_write.cc
   src/scene_file.cc)
 target_include_directories(flatslide_config
-  PUBLIC
-    include
-    # Header-only config structs of components that may not have a CMake
-    # library yet.
-    ${PROJECT_SOURCE_DIR}/common/sim/include
-    ${PROJECT_SOURCE_DIR}/common/task/include
+  PUBLIC include
   PRIVATE src)
+# The simulator's and the task's config structs are header-only plain data.
 target_link_libraries(flatslide_config
-  PUBLIC flatslide_scene yaml-cpp
+  PUBLIC flatslide_scene flatslide_sim_types yaml-cpp
   PRIVATE flatslide_warnings)
 target_compile_definitions(flatslide_config PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

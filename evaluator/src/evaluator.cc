@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "flatslide/agent_policy.h"
 #include "flatslide/nn/serialize.h"
 #include "flatslide/rollout.h"
 #include "flatslide/scene_file.h"
@@ -30,8 +29,7 @@ struct EvaluatorCore::Impl {
   AppConfig app;
   EvaluatorConfig config;
   SlideEnv env;
-  ObservationBuilder obs;
-  PerObjectTd3Agent agent;
+  std::unique_ptr<Agent> agent;
   std::vector<Suite> suites;
   std::FILE* file = nullptr;
   uint64_t round_version = 0;      // the version being evaluated (0: idle)
@@ -42,7 +40,7 @@ struct EvaluatorCore::Impl {
 
   bool start_round(const protocol::WeightsPacket& packet, std::string* error) {
     try {
-      unpack_weights(packet, agent);
+      unpack_weights(packet, *agent);
     } catch (const nn::WeightsError& e) {
       if (error) *error = e.what();
       return false;
@@ -53,19 +51,18 @@ struct EvaluatorCore::Impl {
     return true;
   }
 
-  Impl(const AppConfig& a, const EvaluatorConfig& c, const PerObjectTd3Config& oc,
-       const ObservationConfig& ob)
-      : app(a), config(c), env(EnvConfig{a.sim, a.task, a.reward}),
-        obs(ob, a.sim.workspace, a.task), agent(obs.object_dim(), oc, a.sim.primitive) {}
+  Impl(const AppConfig& a, const EvaluatorConfig& c, std::unique_ptr<Agent> ag)
+      : app(a), config(c), env(EnvConfig{a.sim, a.task, a.reward}), agent(std::move(ag)) {
+    if (!agent) throw std::invalid_argument("EvaluatorCore: no agent");
+  }
   ~Impl() {
     if (file) std::fclose(file);
   }
 };
 
 EvaluatorCore::EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config,
-                             const PerObjectTd3Config& agent, const ObservationConfig& observation,
-                             const std::filesystem::path& out_dir)
-    : impl_(std::make_unique<Impl>(app, config, agent, observation)) {
+                             std::unique_ptr<Agent> agent, const std::filesystem::path& out_dir)
+    : impl_(std::make_unique<Impl>(app, config, std::move(agent))) {
   if (const std::string why = validate(config); !why.empty()) throw std::invalid_argument(why);
   for (const std::string& name : config.suites) {
     Suite s = load_suite_file(suite_path(config, name).string());
@@ -101,8 +98,7 @@ std::optional<protocol::EvalReport> EvaluatorCore::run_next() {
   Impl& s = *impl_;
   if (s.round_version == 0) return std::nullopt;
   const Suite& suite = s.suites[s.next_suite];
-  AgentPolicy greedy(s.agent, s.obs);
-  const EpisodeTally t = run_episodes(s.env, greedy, suite.scenes, s.app.seed);
+  const EpisodeTally t = run_agent_episodes(s.env, *s.agent, suite.scenes, s.app.seed);
   protocol::EvalReport r;
   r.weights_version = s.round_version;
   r.learner_updates = s.round_updates;

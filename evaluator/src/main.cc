@@ -6,6 +6,7 @@
 
 #include "flatslide/cluster_config.h"
 #include "flatslide/process.h"
+#include "flatslide/process_main.h"
 
 namespace flatslide {
 namespace {
@@ -24,7 +25,7 @@ struct EvaluatorProcess {
 
   explicit EvaluatorProcess(ClusterSettings settings)
       : s(std::move(settings)), node(s.cluster.transport, who),
-        core(s.app, s.cluster.evaluator, s.train.agent, s.train.observation, s.cluster.run_dir),
+        core(s.app, s.cluster.evaluator, make_configured_agent(s), s.cluster.run_dir),
         weights(node.weights_reader()), evals(node.eval_writer()),
         heartbeat(node, "evaluator", 0, incarnation, s.cluster.status_period) {}
 

@@ -7,7 +7,6 @@
 #include <random>
 #include <stdexcept>
 
-#include "flatslide/batch_builder.h"
 #include "flatslide/weights_codec.h"
 #include "learner_metrics.h"
 
@@ -37,10 +36,7 @@ LearnerConfig checked(const LearnerConfig& c) {
 
 struct LearnerCore::Impl {
   LearnerConfig config;
-  ObservationBuilder obs;
-  PerObjectTd3Agent agent;
-  BatchBuilder builder;
-  AgentBatch batch;
+  std::unique_ptr<Agent> agent;
   std::mt19937_64 update_rng;
   std::optional<CurriculumController> curriculum;
   LearnerMetrics metrics;
@@ -52,24 +48,24 @@ struct LearnerCore::Impl {
   std::array<std::deque<bool>, kMaxObjects + 1> recent;
 
   Impl(const AppConfig& app, const LearnerConfig& c, const LearnerModel& m,
-       const std::filesystem::path& out_dir)
-      : config(checked(c)), obs(m.observation, app.sim.workspace, app.task),
-        agent(obs.object_dim(), m.agent, app.sim.primitive), builder(obs, agent),
-        update_rng(app.seed + 7), metrics(out_dir / "metrics.jsonl") {
+       std::unique_ptr<Agent> a, const std::filesystem::path& out_dir)
+      : config(checked(c)), agent(std::move(a)), update_rng(app.seed + 7),
+        metrics(out_dir / "metrics.jsonl") {
+    if (!agent) throw std::invalid_argument("LearnerCore: no agent");
     if (c.curriculum) curriculum.emplace(m.curriculum, app.seed + 11);
   }
 };
 
 LearnerCore::LearnerCore(const AppConfig& app, const LearnerConfig& config,
-                         const LearnerModel& model, const std::filesystem::path& out_dir)
-    : impl_(std::make_unique<Impl>(app, config, model, out_dir)) {}
+                         const LearnerModel& model, std::unique_ptr<Agent> agent,
+                         const std::filesystem::path& out_dir)
+    : impl_(std::make_unique<Impl>(app, config, model, std::move(agent), out_dir)) {}
 
 LearnerCore::~LearnerCore() = default;
 
 UpdateStats LearnerCore::train(const std::vector<Transition>& transitions) {
   Impl& s = *impl_;
-  s.builder.build(transitions, s.batch);
-  s.last = s.agent.update(s.batch, s.update_rng);
+  s.last = s.agent->update(transitions, s.update_rng);
   ++s.counters.updates;
   if (s.counters.updates % s.config.log_every_updates == 0) {
     s.metrics.update(s.counters, s.last);
@@ -85,7 +81,7 @@ bool LearnerCore::weights_due() const {
 
 protocol::WeightsPacket LearnerCore::next_weights() {
   Impl& s = *impl_;
-  return pack_weights(s.agent, ++s.counters.weights_version);
+  return pack_weights(*s.agent, ++s.counters.weights_version);
 }
 
 void LearnerCore::on_episode(const protocol::EpisodeResult& r) {
@@ -143,7 +139,7 @@ void LearnerCore::save(const std::filesystem::path& dir) {
   const std::filesystem::path tmp = dir.string() + ".tmp", old = dir.string() + ".old";
   std::filesystem::remove_all(tmp);
   std::filesystem::create_directories(tmp);
-  s.agent.save(tmp / "agent");
+  s.agent->save(tmp / "agent");
   {
     std::ofstream out(tmp / "learner.txt");
     out.precision(17);
@@ -190,7 +186,7 @@ void LearnerCore::load(const std::filesystem::path& dir_in) {
   read("rejected_batches", c.rejected_batches);
   read("update_rng", s.update_rng);
   if (s.curriculum) s.curriculum->restore(read_curriculum_state(in, file));
-  s.agent.load(dir / "agent");
+  s.agent->load(dir / "agent");
   s.counters = c;
   s.last_checkpoint_updates = c.updates;
   s.mu_changed = true;
@@ -209,6 +205,6 @@ double LearnerCore::recent_success(int objects) const {
   return double(wins) / double(q.size());
 }
 const UpdateStats& LearnerCore::last_update() const { return impl_->last; }
-PerObjectTd3Agent& LearnerCore::agent() { return impl_->agent; }
+Agent& LearnerCore::agent() { return *impl_->agent; }
 
 }  // namespace flatslide

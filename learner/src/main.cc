@@ -8,6 +8,7 @@
 
 #include "flatslide/cluster_config.h"
 #include "flatslide/process.h"
+#include "flatslide/process_main.h"
 
 namespace flatslide {
 namespace {
@@ -44,7 +45,7 @@ struct LearnerProcess {
   LearnerProcess(ClusterSettings settings, uint32_t learner_id)
       : s(std::move(settings)), id(learner_id), who("learner" + std::to_string(id)), run_dir(s.cluster.run_dir),
         checkpoint_dir(run_dir / "checkpoint"), node(s.cluster.transport, who),
-        core(s.app, learner_config(id), model(), run_dir), requests(node.sample_request_writer()),
+        core(s.app, learner_config(id), model(), make_configured_agent(s), run_dir), requests(node.sample_request_writer()),
         replies(node.sample_reply_reader(id)), weights(node.weights_writer()),
         curriculum(node.curriculum_writer()), commands(node.command_writer()),
         episodes(node.episodes_reader()), evals(node.eval_reader()),
@@ -56,7 +57,7 @@ struct LearnerProcess {
     return c;
   }
   LearnerModel model() const {
-    return {s.train.agent, s.train.observation, s.train.trainer.curriculum_config};
+    return {s.train.trainer.curriculum_config};
   }
 
   // RUN/train.yaml, RUN/config.yaml and RUN/cluster.yaml: the settings the

@@ -13,6 +13,7 @@
 #include "flatslide/cluster_config.h"
 #include "flatslide/demonstrations.h"
 #include "flatslide/process.h"
+#include "flatslide/process_main.h"
 
 namespace flatslide {
 namespace {

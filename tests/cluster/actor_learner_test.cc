@@ -22,7 +22,7 @@ ActorConfig fixed_actor(uint32_t id) {
 }
 
 TEST(ActorCoreTest, EpisodesBecomeNumberedBatchesAndResults) {
-  ActorCore actor(world(), fixed_actor(3), small_actor_model(), /*incarnation=*/42);
+  ActorCore actor(world(), fixed_actor(3), small_actor_model(), small_learned(), /*incarnation=*/42);
   int results = 0, transitions = 0;
   uint64_t expected_seq = 0;
   while (results < 3) {
@@ -48,10 +48,11 @@ TEST(ActorCoreTest, EpisodesBecomeNumberedBatchesAndResults) {
 }
 
 TEST(ActorCoreTest, MismatchedWeightsAreRefusedAndTheOldOnesKept) {
-  LearnerModel other = small_learner_model();
-  other.agent.actor.encoder = {16, 16};
-  LearnerCore learner(world(), {}, other, fresh_dir("flatslide_mismatch"));
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  PerObjectTd3Config other = small_agent();
+  other.actor.encoder = {16, 16};
+  LearnerCore learner(world(), {}, small_learner_model(), small_learned(other),
+                      fresh_dir("flatslide_mismatch"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
   std::string error;
   EXPECT_FALSE(actor.set_weights(learner.next_weights(), &error));
   EXPECT_NE(error.find("architecture"), std::string::npos) << error;
@@ -59,8 +60,8 @@ TEST(ActorCoreTest, MismatchedWeightsAreRefusedAndTheOldOnesKept) {
 }
 
 TEST(ActorCoreTest, ACorruptedBlobIsRefused) {
-  LearnerCore learner(world(), {}, small_learner_model(), fresh_dir("flatslide_corrupt"));
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  LearnerCore learner(world(), {}, small_learner_model(), small_learned(), fresh_dir("flatslide_corrupt"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
   protocol::WeightsPacket p = learner.next_weights();
   p.blob[p.blob.size() / 2] ^= 0x5a;
   std::string error;
@@ -72,7 +73,7 @@ TEST(ActorCoreTest, TheCurriculumBroadcastDecidesObjectCounts) {
   ActorConfig c = fixed_actor(0);
   c.curriculum = true;
   c.demo_starts = false;
-  ActorCore actor(world(), c, small_actor_model(), 1);
+  ActorCore actor(world(), c, small_actor_model(), small_learned(), 1);
   protocol::CurriculumBroadcast b;
   b.version = 5;
   b.state.mu = 4;
@@ -100,8 +101,8 @@ TEST(ActorCoreTest, EveryKthEpisodeIsGreedyOnceWeightsArrived) {
   c.curriculum = true;
   c.demo_starts = false;
   c.greedy_every = 2;
-  ActorCore actor(world(), c, small_actor_model(), 1);
-  LearnerCore learner(world(), {}, small_learner_model(), fresh_dir("flatslide_greedy"));
+  ActorCore actor(world(), c, small_actor_model(), small_learned(), 1);
+  LearnerCore learner(world(), {}, small_learner_model(), small_learned(), fresh_dir("flatslide_greedy"));
   protocol::EpisodeResult r;
   std::vector<bool> greedy;
   while (greedy.size() < 2) {  // random policy: never greedy
@@ -141,7 +142,7 @@ protocol::EpisodeResult two_object_success() {
 }
 
 TEST(LearnerCoreTest, OnlyGreedyEpisodesMeasureZeta) {
-  LearnerCore learner(world(), {}, window_of_four(), fresh_dir("flatslide_learner_greedy"));
+  LearnerCore learner(world(), {}, window_of_four(), small_learned(), fresh_dir("flatslide_learner_greedy"));
   protocol::EpisodeResult r = two_object_success();
   for (int i = 0; i < 8; ++i) learner.on_episode(r);  // exploring: not counted
   EXPECT_EQ(learner.curriculum_mu(), 2);
@@ -154,10 +155,10 @@ TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
   LearnerConfig c;
   c.publish_every_updates = 3;
   c.batch_size = 8;
-  LearnerCore learner(world(), c, small_learner_model(), fresh_dir("flatslide_learner_k"));
+  LearnerCore learner(world(), c, small_learner_model(), small_learned(), fresh_dir("flatslide_learner_k"));
   EXPECT_TRUE(learner.weights_due());
   EXPECT_EQ(learner.next_weights().version, 1u);
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
   std::vector<Transition> batch;
   protocol::TransitionBatch b;
   while (batch.size() < 8) {
@@ -177,7 +178,7 @@ TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
 }
 
 TEST(LearnerCoreTest, DemoStartEpisodesDoNotMoveTheCurriculum) {
-  LearnerCore learner(world(), {}, window_of_four(), fresh_dir("flatslide_learner_demo"));
+  LearnerCore learner(world(), {}, window_of_four(), small_learned(), fresh_dir("flatslide_learner_demo"));
   protocol::EpisodeResult r = two_object_success();
   r.from_demo_state = true;
   r.greedy = true;
@@ -195,7 +196,7 @@ TEST(LearnerCoreTest, ACheckpointRestoresWeightsCountersAndCurriculum) {
   const auto dir = fresh_dir("flatslide_learner_ckpt");
   LearnerModel m = small_learner_model();
   m.curriculum.window = 2;
-  LearnerCore a(world(), {}, m, dir / "a");
+  LearnerCore a(world(), {}, m, small_learned(), dir / "a");
   protocol::EpisodeResult r;
   r.objects = 2;
   r.success = true;
@@ -204,7 +205,7 @@ TEST(LearnerCoreTest, ACheckpointRestoresWeightsCountersAndCurriculum) {
   r.greedy = true;
   for (int i = 0; i < 2; ++i) a.on_episode(r);
   a.save(dir / "checkpoint");
-  LearnerCore b(world(), {}, m, dir / "b");
+  LearnerCore b(world(), {}, m, small_learned(), dir / "b");
   b.load(dir / "checkpoint");
   EXPECT_EQ(b.counters().episodes, 2);
   EXPECT_EQ(b.counters().env_steps, 6);
@@ -223,8 +224,8 @@ TEST(PipelineTest, TrainingAdvancesAndWeightsReachTheActor) {
   lc.batch_size = 8;
   lc.publish_every_updates = 5;
   lc.curriculum = false;
-  LearnerCore learner(world(), lc, small_learner_model(), fresh_dir("flatslide_pipeline"));
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), 1);
+  LearnerCore learner(world(), lc, small_learner_model(), small_learned(), fresh_dir("flatslide_pipeline"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
   uint64_t request = 0;
   for (int step = 0; step < 120; ++step) {
     actor.step();
@@ -245,6 +246,63 @@ TEST(PipelineTest, TrainingAdvancesAndWeightsReachTheActor) {
   EXPECT_GT(learner.counters().episodes, 5);
   EXPECT_EQ(replay.figures().lost_batches, 0u);
 }
+
+// The cores know the Agent interface only: every baseline runs through
+// actor -> replay -> learner -> weights -> actor as the paper's method does.
+class EveryAlgorithmTest : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(EveryAlgorithmTest, RunsThroughTheCoresAndItsWeightsReachTheActor) {
+  ReplayConfig rc;
+  rc.min_size_to_sample = 12;
+  rc.samples_per_insert = 8;
+  rc.samples_per_insert_tolerance = 64;
+  ReplayService replay(rc, {});
+  LearnerConfig lc;
+  lc.batch_size = 8;
+  lc.publish_every_updates = 5;
+  lc.curriculum = false;
+  const std::string name(algorithm_name(GetParam()));
+  LearnerCore learner(world(), lc, small_learner_model(), small_agent_of(GetParam()),
+                      fresh_dir("flatslide_every_" + name));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_agent_of(GetParam()), 1);
+  uint64_t request = 0;
+  bool pressed = false;  // ArbitraryTD3's transitions carry its own primitive
+  for (int step = 0; step < 60; ++step) {
+    actor.step();
+    protocol::TransitionBatch b;
+    while (actor.take_batch(b)) {
+      for (const Transition& t : b.transitions) pressed = pressed || t.action.is_press;
+      ASSERT_EQ(replay.receive(b), "");
+    }
+    protocol::EpisodeResult r;
+    while (actor.take_episode(r)) learner.on_episode(r);
+    replay.drain();
+    const auto reply = replay.sample({0, ++request, 8});
+    if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions);
+    if (learner.weights_due()) {
+      std::string error;
+      ASSERT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;
+    }
+  }
+  EXPECT_GT(learner.counters().updates, 20);
+  EXPECT_GT(actor.weights_version(), 3u);
+  EXPECT_EQ(learner.agent().algorithm(), GetParam());
+  EXPECT_EQ(pressed, GetParam() == Algorithm::kArbitraryTd3);
+}
+
+TEST(EveryAlgorithmTest, WeightsOfAnotherAlgorithmAreRefused) {
+  LearnerCore learner(world(), {}, small_learner_model(), small_agent_of(Algorithm::kPdqn),
+                      fresh_dir("flatslide_other_algorithm"));
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
+  std::string error;
+  EXPECT_FALSE(actor.set_weights(learner.next_weights(), &error));
+  EXPECT_NE(error.find("architecture"), std::string::npos) << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(Baselines, EveryAlgorithmTest,
+                         ::testing::Values(Algorithm::kPdqn, Algorithm::kMpdqn, Algorithm::kQtd3,
+                                           Algorithm::kArbitraryTd3),
+                         [](const auto& info) { return std::string(algorithm_name(info.param)); });
 
 }  // namespace
 }  // namespace flatslide

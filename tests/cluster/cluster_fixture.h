@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "flatslide/actor.h"
@@ -20,9 +21,24 @@ inline PerObjectTd3Config small_agent() {
   return c;
 }
 
+// The paper's agent with `c`'s networks, for the default world.
+inline std::unique_ptr<Agent> small_learned(const PerObjectTd3Config& c = small_agent()) {
+  const AppConfig app = world();
+  return make_agent(AgentConfig{Algorithm::kPerObjectTd3, c, {}}, ObservationConfig{},
+                    app.sim.workspace, app.task, app.sim.primitive);
+}
+
+// Any algorithm with small networks (baselines: 2 object slots, as
+// fixed_actor's scenes), for the default world.
+inline std::unique_ptr<Agent> small_agent_of(Algorithm algorithm) {
+  AgentConfig c{algorithm, small_agent(), {}};
+  c.baseline = {2, {32, 32}, {32, 32}};
+  const AppConfig app = world();
+  return make_agent(c, ObservationConfig{}, app.sim.workspace, app.task, app.sim.primitive);
+}
+
 inline ActorModel small_actor_model() {
   ActorModel m;
-  m.agent = small_agent();
   m.replay.n_step = 2;
   m.curriculum.max_objects = 4;
   return m;
@@ -30,7 +46,6 @@ inline ActorModel small_actor_model() {
 
 inline LearnerModel small_learner_model() {
   LearnerModel m;
-  m.agent = small_agent();
   m.curriculum.max_objects = 4;
   return m;
 }

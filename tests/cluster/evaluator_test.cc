@@ -17,8 +17,8 @@ TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
   c.every_versions = 2;
   c.suites = {"r3", "c3"};
   c.episodes_per_suite = 2;
-  LearnerCore learner(world(), {}, small_learner_model(), dir / "learner");
-  EvaluatorCore eval(world(), c, small_agent(), ObservationConfig{}, dir);
+  LearnerCore learner(world(), {}, small_learner_model(), small_learned(), dir / "learner");
+  EvaluatorCore eval(world(), c, small_learned(), dir);
   std::string error;
   ASSERT_TRUE(eval.offer(learner.next_weights(), &error)) << error;  // v1: not due
   EXPECT_FALSE(eval.busy());
@@ -50,7 +50,7 @@ TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
 TEST(EvaluatorCoreTest, AMissingSuiteIsAClearError) {
   EvaluatorConfig c;
   c.suites = {"no_such_suite"};
-  EXPECT_ANY_THROW(EvaluatorCore(world(), c, small_agent(), ObservationConfig{},
+  EXPECT_ANY_THROW(EvaluatorCore(world(), c, small_learned(),
                                  fresh_dir("flatslide_eval_missing")));
 }
 

@@ -7,4 +7,4 @@ flatslide_test(replay_test
     rate_limiter_test.cc
     snapshot_test.cc
     recorder_env_test.cc
-  LIBS flatslide_replay flatslide_masks)
+  LIBS flatslide_replay flatslide_recorder flatslide_masks)

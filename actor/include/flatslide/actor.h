@@ -26,8 +26,7 @@
 
 #include "flatslide/app_config.h"
 #include "flatslide/curriculum.h"
-#include "flatslide/observation.h"
-#include "flatslide/per_object_td3_agent.h"
+#include "flatslide/agent.h"
 #include "flatslide/protocol.h"
 #include "flatslide/replay_config.h"
 
@@ -52,9 +51,8 @@ struct ActorConfig {
 std::string validate(const ActorConfig& config);
 
 // What the actor needs of the learner's configuration to act and record.
+// (The agent itself comes built: any Agent, make_agent() in the programs.)
 struct ActorModel {
-  PerObjectTd3Config agent;
-  ObservationConfig observation;
   ReplayConfig replay;        // n_step and gamma of the recorded transitions
   CurriculumConfig curriculum;
 };
@@ -62,8 +60,10 @@ struct ActorModel {
 class ActorCore {
  public:
   // Throws std::invalid_argument naming a bad config field.
+  // `agent` acts once weights arrived (set_weights loads its acting
+  // networks); it is never updated here.
   ActorCore(const AppConfig& app, const ActorConfig& config, const ActorModel& model,
-            uint64_t incarnation);
+            std::unique_ptr<Agent> agent, uint64_t incarnation);
   ~ActorCore();
 
   // One environment action; starts the next episode first when needed.

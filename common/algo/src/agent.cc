@@ -48,6 +48,15 @@ std::unique_ptr<Agent> make_agent(const AgentConfig& c, const ObservationConfig&
   throw std::invalid_argument("unknown algorithm");
 }
 
+std::string describe_acting_networks(Agent& agent, int object_dim) {
+  std::string out = std::string(algorithm_name(agent.algorithm())) +
+                    "/v1;object_dim=" + std::to_string(object_dim);
+  for (const ActingNetwork& n : agent.acting_networks()) {
+    out += std::string(";") + n.name + "=" + n.net->describe();
+  }
+  return out;
+}
+
 StepResult step_env(SlideEnv& env, const AgentAction& action) {
   return action.press ? env.step(*action.press) : env.step(action.slide);
 }

@@ -200,4 +200,8 @@ void ArbitraryTd3Agent::load(const std::filesystem::path& dir) {
   updates_ = updates;
 }
 
+std::vector<ActingNetwork> ArbitraryTd3Agent::acting_networks() {
+  return {{"actor", &actor_->net}};
+}
+
 }  // namespace flatslide

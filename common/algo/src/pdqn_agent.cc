@@ -260,4 +260,8 @@ void PdqnAgent::load(const std::filesystem::path& dir) {
   updates_ = updates;
 }
 
+std::vector<ActingNetwork> PdqnAgent::acting_networks() {
+  return {{"actor", &actor_->net}, {"q", &q_->net}};
+}
+
 }  // namespace flatslide

@@ -4,17 +4,6 @@
 
 namespace flatslide {
 
-std::string_view episode_end_name(EpisodeEnd end) {
-  switch (end) {
-    case EpisodeEnd::kNone: return "none";
-    case EpisodeEnd::kSuccess: return "success";
-    case EpisodeEnd::kFell: return "fell";
-    case EpisodeEnd::kStepLimit: return "step_limit";
-    case EpisodeEnd::kUnstable: return "unstable";
-  }
-  return "unknown";
-}
-
 SlideEnv::SlideEnv(const EnvConfig& config) : config_(config) {}
 
 void SlideEnv::reset(const Scene& scene) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "flatslide/env.h"
+#include "flatslide/task.h"
 
 namespace flatslide::protocol {
 namespace {

@@ -24,8 +24,6 @@ StateRecord make_state(const Scene& scene, const std::vector<ObjectState>& state
   return out;
 }
 
-StateRecord state_from_env(const SlideEnv& env) { return make_state(env.scene(), env.states()); }
-
 Scene to_scene(const StateRecord& state) {
   Scene scene;
   scene.table = state.table;

@@ -124,4 +124,15 @@ TaskStatus evaluate_task(const Scene& scene, const std::vector<ObjectState>& sta
   return status;
 }
 
+std::string_view episode_end_name(EpisodeEnd end) {
+  switch (end) {
+    case EpisodeEnd::kNone: return "none";
+    case EpisodeEnd::kSuccess: return "success";
+    case EpisodeEnd::kFell: return "fell";
+    case EpisodeEnd::kStepLimit: return "step_limit";
+    case EpisodeEnd::kUnstable: return "unstable";
+  }
+  return "unknown";
+}
+
 }  // namespace flatslide

@@ -1,6 +1,5 @@
 #include "flatslide/weights_codec.h"
 
-#include <array>
 #include <cstring>
 #include <string_view>
 #include <utility>
@@ -14,17 +13,7 @@ namespace {
 constexpr std::string_view kMagic = "FSWTS";
 constexpr uint32_t kBlobVersion = 1;
 
-struct Part {
-  const char* name;
-  nn::Sequential<float>* net;
-};
-
-std::array<Part, 4> parts(PerObjectTd3Agent& agent) {
-  return {{{"actor.enc", &agent.actor().encoder()},
-           {"actor.head", &agent.actor().head()},
-           {"critic1.enc", &agent.critic(0).encoder()},
-           {"critic1.head", &agent.critic(0).head()}}};
-}
+using Part = ActingNetwork;
 
 template <typename T>
 void put(std::string& out, T v) {
@@ -64,19 +53,14 @@ class BlobReader {
 };
 }  // namespace
 
-std::string weights_architecture(PerObjectTd3Agent& agent) {
-  return "ours/v1;object_dim=" + std::to_string(agent.actor().object_dim()) +
-         ";actor=" + agent.actor().describe() + ";critic1=" + agent.critic(0).describe();
-}
-
-protocol::WeightsPacket pack_weights(PerObjectTd3Agent& agent, uint64_t version) {
+protocol::WeightsPacket pack_weights(Agent& agent, uint64_t version) {
   protocol::WeightsPacket p;
   p.version = version;
   p.learner_updates = agent.updates();
-  p.architecture = weights_architecture(agent);
+  p.architecture = agent.acting_architecture();
   p.blob.append(kMagic);
   put<uint32_t>(p.blob, kBlobVersion);
-  const auto ps = parts(agent);
+  const std::vector<Part> ps = agent.acting_networks();
   put<uint32_t>(p.blob, static_cast<uint32_t>(ps.size()));
   for (const Part& part : ps) {
     const std::string bytes = nn::serialize_weights(*part.net);
@@ -89,11 +73,11 @@ protocol::WeightsPacket pack_weights(PerObjectTd3Agent& agent, uint64_t version)
   return p;
 }
 
-void unpack_weights(const protocol::WeightsPacket& packet, PerObjectTd3Agent& agent) {
+void unpack_weights(const protocol::WeightsPacket& packet, Agent& agent) {
   if (const std::string why = protocol::validate(packet); !why.empty()) {
     throw nn::WeightsError("weights v" + std::to_string(packet.version) + ": " + why);
   }
-  const std::string mine = weights_architecture(agent);
+  const std::string mine = agent.acting_architecture();
   if (packet.architecture != mine) {
     throw nn::WeightsError("weights v" + std::to_string(packet.version) +
                            ": architecture differs: got '" + packet.architecture +
@@ -104,7 +88,7 @@ void unpack_weights(const protocol::WeightsPacket& packet, PerObjectTd3Agent& ag
   if (const auto v = r.get<uint32_t>("version"); v != kBlobVersion) {
     throw nn::WeightsError("weights blob: unsupported version " + std::to_string(v));
   }
-  const auto ps = parts(agent);
+  const std::vector<Part> ps = agent.acting_networks();
   if (const auto n = r.get<uint32_t>("part count"); n != ps.size()) {
     throw nn::WeightsError("weights blob: " + std::to_string(n) + " parts, expected " +
                            std::to_string(ps.size()));

@@ -17,8 +17,7 @@
 #include <vector>
 
 #include "flatslide/app_config.h"
-#include "flatslide/observation.h"
-#include "flatslide/per_object_td3_agent.h"
+#include "flatslide/agent.h"
 #include "flatslide/protocol.h"
 
 namespace flatslide {
@@ -35,8 +34,9 @@ std::string validate(const EvaluatorConfig& config);
 class EvaluatorCore {
  public:
   // Loads the suites now: throws ConfigError naming a missing or bad file.
-  EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config, const PerObjectTd3Config& agent,
-                const ObservationConfig& observation, const std::filesystem::path& out_dir);
+  // `agent` (any Agent) acts greedily with each round's weights.
+  EvaluatorCore(const AppConfig& app, const EvaluatorConfig& config, std::unique_ptr<Agent> agent,
+                const std::filesystem::path& out_dir);
   ~EvaluatorCore();
 
   // Offers the latest packet. Returns false with *error on a bad packet.

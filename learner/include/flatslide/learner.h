@@ -25,8 +25,7 @@
 
 #include "flatslide/app_config.h"
 #include "flatslide/curriculum.h"
-#include "flatslide/observation.h"
-#include "flatslide/per_object_td3_agent.h"
+#include "flatslide/agent.h"
 #include "flatslide/protocol.h"
 #include "flatslide/replay_config.h"
 
@@ -47,9 +46,8 @@ struct LearnerConfig {
 // Empty when valid, else a sentence naming the bad field.
 std::string validate(const LearnerConfig& config);
 
+// (The agent itself comes built: any Agent, make_agent() in the programs.)
 struct LearnerModel {
-  PerObjectTd3Config agent;
-  ObservationConfig observation;
   CurriculumConfig curriculum;
 };
 
@@ -66,8 +64,9 @@ class LearnerCore {
  public:
   // Creates out_dir; metrics.jsonl is appended to (a resumed run continues
   // its file). Throws std::invalid_argument naming a bad field.
+  // Updates `agent` (any Agent) and publishes its acting networks.
   LearnerCore(const AppConfig& app, const LearnerConfig& config, const LearnerModel& model,
-              const std::filesystem::path& out_dir);
+              std::unique_ptr<Agent> agent, const std::filesystem::path& out_dir);
   ~LearnerCore();
 
   // One update from a replay batch.
@@ -98,7 +97,7 @@ class LearnerCore {
   // (-1 when none), for the progress line.
   double recent_success(int objects) const;
   const UpdateStats& last_update() const;
-  PerObjectTd3Agent& agent();
+  Agent& agent();
 
  private:
   struct Impl;

@@ -55,6 +55,13 @@ struct AgentAction {
   std::optional<PressAction> press;  // ArbitraryTD3
 };
 
+// One network of what acting needs, by a stable name (the weights topic's
+// parts, weights_codec.h).
+struct ActingNetwork {
+  const char* name;
+  nn::Sequential<float>* net;
+};
+
 class Agent {
  public:
   virtual ~Agent() = default;
@@ -76,7 +83,17 @@ class Agent {
   virtual void save(const std::filesystem::path& dir) = 0;
   virtual void load(const std::filesystem::path& dir) = 0;
   virtual int64_t updates() const = 0;
+  // The networks act() reads, in a fixed order: what the weights topic
+  // carries from the learner to actors, the evaluator and the robot bridge
+  // (targets, second critics and optimizer states stay with the learner).
+  virtual std::vector<ActingNetwork> acting_networks() = 0;
+  // The id of their architecture that a receiver compares with its own:
+  // the algorithm, the observation's object dimension, each network's shape.
+  virtual std::string acting_architecture() = 0;
 };
+
+// "NAME/v1;object_dim=D;PART=describe();..." over agent.acting_networks().
+std::string describe_acting_networks(Agent& agent, int object_dim);
 
 // Builds the configured agent. Throws std::invalid_argument on a bad setting.
 std::unique_ptr<Agent> make_agent(const AgentConfig& config, const ObservationConfig& observation,

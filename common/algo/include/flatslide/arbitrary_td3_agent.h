@@ -44,6 +44,11 @@ class ArbitraryTd3Agent : public Agent {
   void save(const std::filesystem::path& dir) override;
   void load(const std::filesystem::path& dir) override;
   int64_t updates() const override { return updates_; }
+  // The actor alone: it outputs the press point and the drag.
+  std::vector<ActingNetwork> acting_networks() override;
+  std::string acting_architecture() override {
+    return describe_acting_networks(*this, obs_.object_dim());
+  }
 
  private:
   PressAction to_press(const float* a, Vec2 half_table) const;

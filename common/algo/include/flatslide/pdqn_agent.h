@@ -52,6 +52,11 @@ class PdqnAgent : public Agent {
   void save(const std::filesystem::path& dir) override;
   void load(const std::filesystem::path& dir) override;
   int64_t updates() const override { return updates_; }
+  // The parameter network proposes every slot's (d, theta), Q picks the slot.
+  std::vector<ActingNetwork> acting_networks() override;
+  std::string acting_architecture() override {
+    return describe_acting_networks(*this, obs_.object_dim());
+  }
 
   // Q_j of every slot for one flat state (dim floats) with actor actions,
   // and the actor's (a_d, a_theta) per slot (2 x K); for tests.

@@ -28,6 +28,19 @@ class PerObjectTd3Learner : public Agent {
   void save(const std::filesystem::path& dir) override { agent_.save(dir); }
   void load(const std::filesystem::path& dir) override { agent_.load(dir); }
   int64_t updates() const override { return agent_.updates(); }
+  // pi and Q1 (Q1 picks k* = argmax_k Q1); the architecture id of the
+  // weights topic's first version ("ours/v1;..."), kept so that published
+  // weights stay readable across this rename.
+  std::vector<ActingNetwork> acting_networks() override {
+    return {{"actor.enc", &agent_.actor().encoder()},
+            {"actor.head", &agent_.actor().head()},
+            {"critic1.enc", &agent_.critic(0).encoder()},
+            {"critic1.head", &agent_.critic(0).head()}};
+  }
+  std::string acting_architecture() override {
+    return "ours/v1;object_dim=" + std::to_string(agent_.actor().object_dim()) +
+           ";actor=" + agent_.actor().describe() + ";critic1=" + agent_.critic(0).describe();
+  }
 
   PerObjectTd3Agent& td3_agent() { return agent_; }
   ObservationBuilder& observations() { return obs_; }

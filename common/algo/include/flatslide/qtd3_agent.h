@@ -35,6 +35,16 @@ class QTd3Agent : public Agent {
   void save(const std::filesystem::path& dir) override;
   void load(const std::filesystem::path& dir) override;
   int64_t updates() const override { return td3_.updates(); }
+  // pi proposes, Q_psi picks the object.
+  std::vector<ActingNetwork> acting_networks() override {
+    return {{"actor.enc", &td3_.actor().encoder()},
+            {"actor.head", &td3_.actor().head()},
+            {"psi.enc", &psi_.encoder()},
+            {"psi.head", &psi_.head()}};
+  }
+  std::string acting_architecture() override {
+    return describe_acting_networks(*this, obs_.object_dim());
+  }
   SetNet& chooser() { return psi_; }
 
  private:

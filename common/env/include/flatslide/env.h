@@ -19,16 +19,6 @@ struct EnvConfig {
   RewardConfig reward;
 };
 
-// Why an episode ended.
-enum class EpisodeEnd {
-  kNone,        // goes on
-  kSuccess,     // every target graspable at once, nothing fell
-  kFell,        // an object fell off the table
-  kStepLimit,   // TaskConfig::max_steps actions taken
-  kUnstable,    // the physics produced bad numbers (never silently ignored)
-};
-std::string_view episode_end_name(EpisodeEnd end);
-
 struct StepResult {
   PrimitiveReport primitive;
   StepReward reward;

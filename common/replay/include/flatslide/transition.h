@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "flatslide/env.h"
+#include "flatslide/reward.h"
 #include "flatslide/scene.h"
+#include "flatslide/sim_actions.h"
 #include "flatslide/task.h"
 
 namespace flatslide {
@@ -41,10 +42,9 @@ struct StateRecord {
 
 // The state of `scene` with the objects at `states` (shapes, targets and the
 // table from the scene; poses from the states; scene poses ignored). Throws
-// std::invalid_argument when the sizes differ.
+// std::invalid_argument when the sizes differ. (From a live env:
+// state_from_env, recorder.h.)
 StateRecord make_state(const Scene& scene, const std::vector<ObjectState>& states);
-// The env's current state: make_state(env.scene(), env.states()).
-StateRecord state_from_env(const SlideEnv& env);
 // Back to a scene (poses from the records, default density: for observations
 // and evaluate_task, not for simulation) and to the simulator's object states.
 Scene to_scene(const StateRecord& state);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "flatslide/scene.h"
+#include "flatslide/sim_actions.h"
 #include "flatslide/sim_config.h"
 #include "flatslide/task.h"
 
@@ -25,22 +26,6 @@ namespace flatslide {
 // another version is recorded again. 2: edge radius capped against
 // rolling, vertex table contacts (2026-12-15).
 inline constexpr int kSimModelVersion = 2;
-
-// The paper's primitive (k, d, theta): slide object k by d metres in
-// direction theta (radians, table frame, 0 = +x), pressing at its centroid.
-struct SlideAction {
-  int object = 0;
-  double distance = 0;  // m
-  double angle = 0;     // rad
-};
-
-// The ArbitraryTD3 baseline's primitive (c_x, c_y, d, theta): press at an
-// arbitrary table point (m, table frame) and drag, whatever lies there.
-struct PressAction {
-  Vec2 point;
-  double distance = 0;  // m
-  double angle = 0;     // rad
-};
 
 // What happened when a primitive ran.
 struct PrimitiveReport {

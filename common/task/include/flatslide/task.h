@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <string_view>
 #include <vector>
 
 #include "flatslide/scene.h"
@@ -89,6 +90,16 @@ struct TaskStatus {
 // differ. Pure function, thread-safe; about 1 us per object.
 TaskStatus evaluate_task(const Scene& scene, const std::vector<ObjectState>& states,
                          const WorkspaceConfig& workspace, const TaskConfig& task);
+
+// Why an episode ended.
+enum class EpisodeEnd {
+  kNone,        // goes on
+  kSuccess,     // every target graspable at once, nothing fell
+  kFell,        // an object fell off the table
+  kStepLimit,   // TaskConfig::max_steps actions taken
+  kUnstable,    // the physics produced bad numbers (never silently ignored)
+};
+std::string_view episode_end_name(EpisodeEnd end);
 
 // m, from table-frame point p to the goal set of ObjectStatus::goal_distance.
 double goal_distance(const TableSpec& table, double com_margin, Vec2 p);

@@ -13,6 +13,9 @@
 
 namespace flatslide {
 
+// The env's current state: make_state(env.scene(), env.states()).
+StateRecord state_from_env(const SlideEnv& env);
+
 // Where an episode comes from; copied into each of its transitions.
 struct EpisodeMeta {
   uint64_t episode_id = 0;

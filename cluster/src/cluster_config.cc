@@ -131,6 +131,11 @@ ClusterSettings load_cluster_settings(const std::string& app_path, const std::st
   return s;
 }
 
+std::unique_ptr<Agent> make_configured_agent(const ClusterSettings& s) {
+  return make_agent(s.train.agent_config(), s.train.observation, s.app.sim.workspace, s.app.task,
+                    s.app.sim.primitive);
+}
+
 DemonstrationFileInfo demonstration_file_info(const ClusterSettings& s) {
   DemonstrationFileInfo info;
   info.episodes = s.cluster.replay.demo_episodes;

@@ -5,6 +5,7 @@
 // of either can be compared with the other. Reference: docs/distributed.md.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "flatslide/actor.h"
@@ -70,6 +71,11 @@ struct ClusterSettings {
 };
 ClusterSettings load_cluster_settings(const std::string& app_path, const std::string& train_path,
                                       const std::string& cluster_path);
+
+// The agent train.yaml configures (agent.algorithm and its settings, the
+// observation), for the world of app: what the actor, learner and evaluator
+// cores are given.
+std::unique_ptr<Agent> make_configured_agent(const ClusterSettings& s);
 
 // What the replay records into B_d at a fresh start (replay.demo_episodes
 // with the recorder seed app.seed ^ 0xD3D0, n-step and discount, world and

@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,15 +69,6 @@ struct ProcessArgs {
 };
 // False (after printing why) on a bad command line.
 bool parse_process_args(const char* name, int argc, char** argv, ProcessArgs& out);
-// Loads the three config files and applies --run-dir / --domain.
-struct ClusterSettings;
-ClusterSettings load_process_settings(const ProcessArgs& args);
-// The shared main() of the process programs: parses the command line
-// (status 2 when bad), answers --help with `description` and the options,
-// loads the settings, installs the stop handlers and calls `run`; an
-// exception becomes "NAME: message" and status 1.
-int process_main(const char* name, int argc, char** argv, const char* description,
-                 const std::function<int(const ProcessArgs&, ClusterSettings&&)>& run);
 // The shared part of every --help.
 std::string process_args_help();
 
