@@ -159,6 +159,9 @@ void project(const Polygon& poly, Vec2 axis, double& lo, double& hi) {
 bool separated_on_edges_of(const Polygon& a, const Polygon& b, double margin) {
   for (size_t i = 0, n = a.size(); i < n; ++i) {
     const Vec2 e = a[(i + 1) % n] - a[i];
+    // A zero-length edge (a point, a repeated vertex) has no normal; its NaN
+    // axis would project to an empty interval and read as a separation.
+    if (e.x == 0 && e.y == 0) continue;
     const Vec2 axis = (1.0 / norm(e)) * Vec2{-e.y, e.x};
     double alo, ahi, blo, bhi;
     project(a, axis, alo, ahi);
