@@ -58,6 +58,8 @@ monitor --until-weights "$(( first + 3 ))" --actors 2 || fail "training stopped 
 echo "e2e_test: foreign weights refused: $(grep -o 'refused weights v[0-9]*' "$dir/actor0.log" | head -n 1)"
 
 stop actor0; stop actor1
+# The actors' last batches may still be in flight. Nothing to poll: the
+# replay tallies what it received only when it stops, so a fixed grace.
 sleep 1
 stop replay
 published=$(cat "$dir/actor0.log" "$dir/actor1.log" | grep -o 'published [0-9]* transitions' | awk '{s += $2} END {print s + 0}')

@@ -39,7 +39,8 @@ monitor --until-weights 16 --actors 2 || fail "the restarted actor1 did not rejo
 echo "faults_test: kill -9 learner"
 kill -9 "${pid[learner]}"; wait "${pid[learner]}" 2>/dev/null
 start learner "$build/learner/learner" --resume
-sleep 3
+wait_for 30 "the restarted learner to log whether it resumed" \
+  grep -qE 'resumed .* at update [0-9]|no checkpoint in .*: starting fresh' "$dir/learner.log"
 resumed=$(grep -o 'resumed .* at update [0-9]*' "$dir/learner.log" | grep -o '[0-9]*$' | tail -n 1)
 [ -n "$resumed" ] && [ "$resumed" -ge 40 ] || fail "the learner did not resume from a checkpoint"
 echo "faults_test: learner resumed at update $resumed"
@@ -47,7 +48,7 @@ monitor --until-updates $((resumed + 60)) || fail "training did not continue aft
 
 echo "faults_test: kill -9 replay"
 kill -9 "${pid[replay]}"; wait "${pid[replay]}" 2>/dev/null
-sleep 2
+sleep 2  # the point: the replay stays down while the actors send batches it will report lost
 start replay "$build/replay/replay" --resume
 now=$(updates)
 monitor --until-updates $(( ${now:-0} + 60 )) || fail "training did not continue after the replay restart"

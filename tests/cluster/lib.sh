@@ -1,10 +1,35 @@
 # Shared by the process tests (source it after setting `build`, `dir` and
 # `name`): start/stop processes against $dir/cluster.yaml, wait on the
-# monitor, fail with every log's tail, clean up on exit.
+# monitor or on a condition, fail with every log's tail, clean up on exit.
 declare -A pid
+# wait_for SECONDS WHAT COMMAND...: runs COMMAND every 0.2 s until it
+# succeeds; after SECONDS says that WHAT did not happen and returns 1 (the
+# caller's own check then fails with its sentence).
+wait_for() {
+  local seconds=$1 what=$2
+  shift 2
+  local deadline=$((SECONDS + seconds))
+  until "$@"; do
+    if [ "$SECONDS" -ge "$deadline" ]; then
+      echo "$name: waited $seconds s in vain for $what"
+      return 1
+    fi
+    sleep 0.2
+  done
+}
+# wait_exit SECONDS PID...: returns once none of the PIDs (children of this
+# shell, reaped by it) runs, or 1 after SECONDS.
+wait_exit() {
+  local deadline=$((SECONDS + $1))
+  shift
+  while kill -0 "$@" 2>/dev/null; do
+    [ "$SECONDS" -lt "$deadline" ] || return 1
+    sleep 0.1
+  done
+}
 cleanup() {  # SIGINT first: a process that exits cleanly removes its /dev/shm segment
   for p in "${pid[@]}"; do kill -INT "$p" 2>/dev/null; done
-  sleep 2
+  wait_exit 5 "${pid[@]}" || echo "$name: still running 5 s after SIGINT, killed: ${!pid[*]}"
   for p in "${pid[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
   rm -rf "$dir"
 }

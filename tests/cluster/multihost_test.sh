@@ -17,7 +17,8 @@ dir=$(mktemp -d /tmp/flatslide_multihost.XXXXXX)
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
-  sleep 1
+  # Until they have exited (kill -0 succeeds while any runs), at most 2 s.
+  for _ in $(seq 20); do kill -0 "${pids[@]}" 2>/dev/null || break; sleep 0.1; done
   for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
   netns_del "$a" "$b"
   rm -rf "$dir"

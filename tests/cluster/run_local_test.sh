@@ -17,7 +17,10 @@ source "$(dirname "$0")/lib.sh"
 # run_local.sh in the background ignores SIGINT: TERM it (it stops its
 # children), then remove whatever is left of this test's processes.
 stop_run_local() {
-  if [ -n "${pid[run_local]:-}" ]; then kill -TERM "${pid[run_local]}" 2>/dev/null; sleep 3; fi
+  if [ -n "${pid[run_local]:-}" ]; then
+    kill -TERM "${pid[run_local]}" 2>/dev/null
+    wait_exit 10 "${pid[run_local]}" || echo "$name: run_local.sh still running 10 s after TERM"
+  fi
   pkill -9 -f "$dir/"
   cleanup
 }
