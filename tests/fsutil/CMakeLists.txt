@@ -1,0 +1,1 @@
+flatslide_test(fsutil_test SOURCES atomic_dir_test.cc LIBS flatslide_fsutil)
