@@ -8,7 +8,8 @@ add_library(flatslide_nn
   src/linear.cc src/activations.cc src/layer_norm.cc src/conv2d.cc
   src/sequential.cc src/adam.cc src/param_ops.cc src/weights_proto.cc src/serialize.cc)
 target_include_directories(flatslide_nn PUBLIC include)
-target_link_libraries(flatslide_nn PUBLIC Eigen3::Eigen flatslide_idl_proto PRIVATE flatslide_warnings)
+target_link_libraries(flatslide_nn PUBLIC Eigen3::Eigen flatslide_idl_proto
+  PRIVATE flatslide_fsutil flatslide_warnings)
 # One thread, always: Eigen never spawns threads, even if OpenMP is enabled.
 target_compile_definitions(flatslide_nn PUBLIC EIGEN_DONT_PARALLELIZE)
 if(FLATSLIDE_NATIVE)

@@ -3,7 +3,10 @@
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
+#include "flatslide/atomic_dir.h"
 #include "flatslide/nn/weights_proto.h"
 
 namespace flatslide::nn {
@@ -32,18 +35,15 @@ void deserialize_weights(std::string_view bytes, Sequential<float>& net, Adam<fl
 void save_weights(const std::filesystem::path& path, const Sequential<float>& net,
                   const Adam<float>* opt) {
   const std::string bytes = serialize_weights(net, opt);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out.flush()) throw std::runtime_error("save_weights: cannot write " + tmp.string());
+  try {
+    write_file_atomically(path, [&](const std::filesystem::path& tmp) {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+      if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+    });
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string("save_weights: ") + e.what());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw std::runtime_error("save_weights: cannot rename to " + path.string() + ": " +
-                             ec.message());
 }
 
 void load_weights(const std::filesystem::path& path, Sequential<float>& net, Adam<float>* opt) {

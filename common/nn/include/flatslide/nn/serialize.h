@@ -37,9 +37,10 @@ std::string serialize_weights(const Sequential<float>& net, const Adam<float>* o
 void deserialize_weights(std::string_view bytes, Sequential<float>& net,
                          Adam<float>* opt = nullptr);
 
-// File forms: save writes path.tmp then renames it over path (a reader never
-// sees a half-written file); load reads the whole file. Errors (I/O or
-// WeightsError) carry the path.
+// File forms: save writes path.tmp, fsyncs it and renames it over path (a
+// reader never sees a half-written file, nor an empty one after a power
+// loss); load reads the whole file. Errors (I/O or WeightsError) carry the
+// path.
 void save_weights(const std::filesystem::path& path, const Sequential<float>& net,
                   const Adam<float>* opt = nullptr);
 void load_weights(const std::filesystem::path& path, Sequential<float>& net,
