@@ -3,4 +3,4 @@ add_library(flatslide_trainer src/trainer.cc src/metrics.cc src/train_settings.c
   src/best_weights.cc)
 target_include_directories(flatslide_trainer PUBLIC include PRIVATE src)
 target_link_libraries(flatslide_trainer PUBLIC flatslide_algo flatslide_config flatslide_curriculum
-  PRIVATE flatslide_scenegen flatslide_warnings)
+  PRIVATE flatslide_scenegen flatslide_fsutil flatslide_warnings)

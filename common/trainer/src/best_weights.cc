@@ -4,15 +4,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "flatslide/atomic_dir.h"
+
 namespace flatslide {
 
 BestWeights::BestWeights(const std::filesystem::path& out_dir, bool resume)
     : dir_(out_dir / "best") {
   if (!resume) {
     std::filesystem::remove_all(dir_);
+    std::filesystem::remove_all(dir_.string() + ".old");  // else readable_directory finds it
     return;
   }
-  const std::filesystem::path file = dir_ / "eval.txt";
+  const std::filesystem::path file = readable_directory(dir_) / "eval.txt";
   if (!std::filesystem::exists(file)) return;
   std::ifstream in(file);
   std::string k1, k2;
@@ -24,20 +27,18 @@ BestWeights::BestWeights(const std::filesystem::path& out_dir, bool resume)
 
 bool BestWeights::offer(Agent& agent, double success_rate, int64_t env_steps) {
   if (exists() && !(success_rate > success_rate_)) return false;
-  const std::filesystem::path tmp = dir_.string() + ".tmp";
-  std::filesystem::remove_all(tmp);
-  agent.save(tmp / "agent");
-  {
+  write_directory_atomically(dir_, [&](const std::filesystem::path& tmp) {
+    agent.save(tmp / "agent");
     std::ofstream out(tmp / "eval.txt");
     out.precision(17);
     out << "env_steps " << env_steps << "\nsuccess_rate " << success_rate << "\n";
-    if (!out) throw std::runtime_error("cannot write " + (tmp / "eval.txt").string());
-  }
-  std::filesystem::remove_all(dir_);
-  std::filesystem::rename(tmp, dir_);
+    if (!out.flush()) throw std::runtime_error("cannot write " + (tmp / "eval.txt").string());
+  });
   success_rate_ = success_rate;
   env_steps_ = env_steps;
   return true;
 }
+
+std::filesystem::path BestWeights::agent_dir() const { return readable_directory(dir_) / "agent"; }
 
 }  // namespace flatslide

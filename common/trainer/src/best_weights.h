@@ -3,7 +3,8 @@
 // ("env_steps N", "success_rate X", the 50-scene evaluation that chose them).
 // The periodic evaluation scenes are the trainer's own seeded set, not a
 // suite file, so a suite scored with these weights is not the set that
-// selected them. Written to best.tmp and swapped in, as checkpoints.
+// selected them. Written to best.tmp, fsynced and swapped in, as checkpoints
+// (write_directory_atomically).
 #pragma once
 
 #include <cstdint>
@@ -24,7 +25,7 @@ class BestWeights {
   bool exists() const { return env_steps_ >= 0; }
   double success_rate() const { return success_rate_; }
   int64_t env_steps() const { return env_steps_; }  // -1 until the first offer
-  std::filesystem::path agent_dir() const { return dir_ / "agent"; }
+  std::filesystem::path agent_dir() const;  // best.old/agent after a crash in the swap
 
  private:
   std::filesystem::path dir_;

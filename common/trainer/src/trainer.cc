@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "flatslide/atomic_dir.h"
 #include "flatslide/per_object_td3_learner.h"
 #include "flatslide/demo_start.h"
 #include "flatslide/expert.h"
@@ -45,11 +46,7 @@ ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
 }
 
 std::filesystem::path checkpoint_path(const std::string& out_dir) {
-  const std::filesystem::path dir = std::filesystem::path(out_dir) / "checkpoint";
-  if (!std::filesystem::exists(dir) && std::filesystem::exists(dir.string() + ".old")) {
-    return dir.string() + ".old";  // a crash between the two renames
-  }
-  return dir;
+  return readable_directory(std::filesystem::path(out_dir) / "checkpoint");
 }
 
 // A flat baseline's slots must hold every scene the run can draw.
@@ -437,14 +434,8 @@ void InProcessTrainer::Impl::load(const std::filesystem::path& dir) {
 }
 
 void InProcessTrainer::save_checkpoint() {
-  const std::filesystem::path dir = std::filesystem::path(impl_->tc.out_dir) / "checkpoint";
-  const std::filesystem::path tmp = dir.string() + ".tmp", old = dir.string() + ".old";
-  std::filesystem::remove_all(tmp);
-  impl_->save(tmp);
-  std::filesystem::remove_all(old);
-  if (std::filesystem::exists(dir)) std::filesystem::rename(dir, old);
-  std::filesystem::rename(tmp, dir);
-  std::filesystem::remove_all(old);
+  write_directory_atomically(std::filesystem::path(impl_->tc.out_dir) / "checkpoint",
+                             [&](const std::filesystem::path& tmp) { impl_->save(tmp); });
 }
 
 }  // namespace flatslide
