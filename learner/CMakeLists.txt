@@ -4,7 +4,7 @@
 add_library(flatslide_learner src/learner.cc src/learner_metrics.cc)
 target_include_directories(flatslide_learner PUBLIC include PRIVATE src)
 target_link_libraries(flatslide_learner PUBLIC flatslide_algo flatslide_protocol flatslide_config
-  flatslide_curriculum PRIVATE flatslide_weights flatslide_warnings)
+  flatslide_curriculum PRIVATE flatslide_weights flatslide_fsutil flatslide_warnings)
 
 if(TARGET flatslide_transport)
   add_executable(learner src/main.cc)

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "flatslide/atomic_dir.h"
 #include "flatslide/batch_builder.h"
 #include "flatslide/weights_codec.h"
 #include "learner_metrics.h"
@@ -140,11 +141,8 @@ bool LearnerCore::done() const {
 
 void LearnerCore::save(const std::filesystem::path& dir) {
   Impl& s = *impl_;
-  const std::filesystem::path tmp = dir.string() + ".tmp", old = dir.string() + ".old";
-  std::filesystem::remove_all(tmp);
-  std::filesystem::create_directories(tmp);
-  s.agent.save(tmp / "agent");
-  {
+  write_directory_atomically(dir, [&](const std::filesystem::path& tmp) {
+    s.agent.save(tmp / "agent");
     std::ofstream out(tmp / "learner.txt");
     out.precision(17);
     const LearnerCounters& c = s.counters;
@@ -154,21 +152,14 @@ void LearnerCore::save(const std::filesystem::path& dir) {
         << "\nrejected_batches " << c.rejected_batches << "\nupdate_rng " << s.update_rng
         << "\n";
     if (s.curriculum) write_curriculum_state(out, s.curriculum->state());
-    if (!out) throw std::runtime_error("cannot write " + (tmp / "learner.txt").string());
-  }
-  std::filesystem::remove_all(old);
-  if (std::filesystem::exists(dir)) std::filesystem::rename(dir, old);
-  std::filesystem::rename(tmp, dir);
-  std::filesystem::remove_all(old);
+    if (!out.flush()) throw std::runtime_error("cannot write " + (tmp / "learner.txt").string());
+  });
   s.last_checkpoint_updates = s.counters.updates;
 }
 
 void LearnerCore::load(const std::filesystem::path& dir_in) {
   Impl& s = *impl_;
-  std::filesystem::path dir = dir_in;
-  if (!std::filesystem::exists(dir) && std::filesystem::exists(dir.string() + ".old")) {
-    dir = dir.string() + ".old";
-  }
+  const std::filesystem::path dir = readable_directory(dir_in);  // dir.old after a crash
   const std::string file = (dir / "learner.txt").string();
   const auto fail = [&](const std::string& what) { throw std::runtime_error(file + ": " + what); };
   std::ifstream in(file);
