@@ -6,7 +6,7 @@ add_library(flatslide_replay_service src/replay_service.cc src/demonstrations.cc
 target_include_directories(flatslide_replay_service PUBLIC include)
 target_link_libraries(flatslide_replay_service PUBLIC flatslide_replay flatslide_protocol
   flatslide_config flatslide_curriculum
-  PRIVATE flatslide_expert flatslide_scenegen Threads::Threads flatslide_warnings)
+  PRIVATE flatslide_expert flatslide_scenegen flatslide_fsutil Threads::Threads flatslide_warnings)
 
 if(TARGET flatslide_transport)
   add_executable(replay src/main.cc)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "flatslide/atomic_dir.h"
 #include "flatslide/expert.h"
 #include "flatslide/protocol.h"
 #include "flatslide/recorder.h"
@@ -186,12 +187,6 @@ std::string mismatch(const DemonstrationFileInfo& found, const DemonstrationFile
   return "";
 }
 
-void rename_into_place(const std::filesystem::path& tmp, const std::filesystem::path& file) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp.string() + " to " + file.string());
-}
-
 }  // namespace
 
 void write_demonstration_file(const std::filesystem::path& file,
@@ -200,24 +195,24 @@ void write_demonstration_file(const std::filesystem::path& file,
   if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
   ReplayBuffer buffer(plain_buffer_options(transitions.size()));
   for (const Transition& t : transitions) buffer.insert(t);
-  const std::filesystem::path tmp = file.string() + ".tmp", text_tmp = info_path(file).string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    buffer.save(out);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  {
-    std::ofstream out(text_tmp);
+  // The data first, and the old FILE.txt gone before the new data replaces
+  // FILE: a FILE.txt always describes the FILE beside it.
+  write_file_atomically(file, [&](const std::filesystem::path& tmp) {
+    {
+      std::ofstream out(tmp, std::ios::binary);
+      buffer.save(out);
+      if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    std::filesystem::remove(info_path(file));
+  });
+  write_file_atomically(info_path(file), [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp);
     out.precision(17);
     out << "version 1\nepisodes " << info.episodes << "\nseed " << info.seed << "\nn_step "
         << info.n_step << "\ngamma " << info.gamma << "\nsettings " << info.settings
         << "\nsuccesses " << info.successes << "\ntransitions " << transitions.size() << "\n";
-    if (!out) throw std::runtime_error("cannot write " + text_tmp.string());
-  }
-  // The data first: a FILE.txt always describes the FILE beside it.
-  std::filesystem::remove(info_path(file));
-  rename_into_place(tmp, file);
-  rename_into_place(text_tmp, info_path(file));
+    if (!out.flush()) throw std::runtime_error("cannot write " + tmp.string());
+  });
 }
 
 std::string demonstration_file_mismatch(const std::filesystem::path& file,

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "flatslide/atomic_dir.h"
+
 namespace flatslide {
 
 namespace {
@@ -16,7 +18,7 @@ ReplayConfig checked(const ReplayConfig& c) {
 void write_buffer(const ReplayBuffer& b, const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary);
   b.save(out);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
 }
 
 void read_buffer(ReplayBuffer& b, const std::filesystem::path& path) {
@@ -139,34 +141,26 @@ protocol::ReplayFigures ReplayService::figures() const {
 }
 
 void ReplayService::save(const std::filesystem::path& dir) const {
-  const std::filesystem::path tmp = dir.string() + ".tmp", old = dir.string() + ".old";
-  std::filesystem::remove_all(tmp);
-  std::filesystem::create_directories(tmp);
-  write_buffer(train_, tmp / "train.replay");
-  write_buffer(demo_, tmp / "demo.replay");
-  ReplayBuffer queue(plain_buffer_options(pending_.size()));
-  for (const Transition& t : pending_) queue.insert(t);
-  write_buffer(queue, tmp / "pending.replay");
-  {
+  write_directory_atomically(dir, [&](const std::filesystem::path& tmp) {
+    write_buffer(train_, tmp / "train.replay");
+    write_buffer(demo_, tmp / "demo.replay");
+    ReplayBuffer queue(plain_buffer_options(pending_.size()));
+    for (const Transition& t : pending_) queue.insert(t);
+    write_buffer(queue, tmp / "pending.replay");
     std::ofstream out(tmp / "service.txt");
     out.precision(17);
     out << "version " << kServiceFileVersion << "\ncarry " << sampler_.carry() << "\nlost "
         << lost_ << "\nduplicates " << duplicates_ << "\nrejected " << rejected_
         << "\nsequences " << sequences_.size() << "\n";
-    for (const auto& [id, s] : sequences_) out << id << ' ' << s.incarnation << ' ' << s.next << "\n";
-    if (!out) throw std::runtime_error("cannot write " + (tmp / "service.txt").string());
-  }
-  std::filesystem::remove_all(old);
-  if (std::filesystem::exists(dir)) std::filesystem::rename(dir, old);
-  std::filesystem::rename(tmp, dir);
-  std::filesystem::remove_all(old);
+    for (const auto& [id, s] : sequences_) {
+      out << id << ' ' << s.incarnation << ' ' << s.next << "\n";
+    }
+    if (!out.flush()) throw std::runtime_error("cannot write " + (tmp / "service.txt").string());
+  });
 }
 
 void ReplayService::load(const std::filesystem::path& dir_in) {
-  std::filesystem::path dir = dir_in;
-  if (!std::filesystem::exists(dir) && std::filesystem::exists(dir.string() + ".old")) {
-    dir = dir.string() + ".old";  // a crash between the two renames
-  }
+  const std::filesystem::path dir = readable_directory(dir_in);  // dir.old after a crash
   const std::filesystem::path text = dir / "service.txt";
   std::ifstream in(text);
   const auto fail = [&](const std::string& what) {

@@ -76,8 +76,9 @@ struct DemonstrationFileInfo {
 // rule, and the simulator's model version (kSimModelVersion).
 uint64_t demonstration_settings(const AppConfig& app, const CurriculumConfig& curriculum);
 
-// Writes FILE and FILE.txt (each through a .tmp file and a rename); throws
-// std::runtime_error naming the file that could not be written.
+// Writes FILE and FILE.txt (each through an fsynced .tmp file and a rename:
+// write_file_atomically); throws std::runtime_error naming the file that
+// could not be written.
 void write_demonstration_file(const std::filesystem::path& file,
                               const std::vector<Transition>& transitions,
                               const DemonstrationFileInfo& info);
