@@ -85,7 +85,7 @@ class LearnerCore {
 
   // Checkpoint directory: agent/ (networks, targets, optimizers),
   // learner.txt (counters, update RNG, curriculum state). Written to
-  // dir.tmp and renamed over dir.
+  // dir.tmp, fsynced and renamed over dir (write_directory_atomically).
   void save(const std::filesystem::path& dir);
   // Loads a checkpoint written by save() (falls back to dir.old after a
   // crash between the renames); throws std::runtime_error / WeightsError

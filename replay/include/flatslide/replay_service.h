@@ -67,11 +67,12 @@ class ReplayService {
   protocol::ReplayFigures figures() const;
 
   // Snapshot into `dir` (train.replay, demo.replay, service.txt), written
-  // to dir.tmp and renamed over dir: a crash mid-write leaves the previous
-  // snapshot usable. Queued transitions are drained into the snapshot's
+  // to dir.tmp, fsynced and renamed over dir (write_directory_atomically):
+  // a crash or power loss mid-write leaves the previous snapshot usable. Queued transitions are drained into the snapshot's
   // queue file too (pending.replay), so nothing received is lost.
   void save(const std::filesystem::path& dir) const;
-  // Loads a snapshot written by save(); throws SnapshotError or
+  // Loads a snapshot written by save() (dir.old when dir is missing after a
+  // crash between the renames); throws SnapshotError or
   // std::runtime_error naming the file.
   void load(const std::filesystem::path& dir);
 

@@ -57,8 +57,9 @@ struct TrainerConfig {
   // the agent (networks, targets, optimizers), both replay buffers (contents,
   // counters, sampling RNGs), the batch mix carry, the trainer's counters and
   // RNG: a resumed run continues exactly as the uninterrupted one would.
-  // Written to checkpoint.tmp, then swapped in (checkpoint.old is kept until
-  // the swap is done, and used when checkpoint is missing).
+  // Written to checkpoint.tmp, fsynced, then swapped in (checkpoint.old is
+  // kept until the swap is done, and used when checkpoint is missing):
+  // write_directory_atomically.
   int64_t checkpoint_every_steps = 5000;
   bool resume = false;               // continue from <out_dir>/checkpoint
   // Algorithm 1's curriculum (common/curriculum): each episode's object and
