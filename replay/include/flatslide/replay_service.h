@@ -68,8 +68,9 @@ class ReplayService {
 
   // Snapshot into `dir` (train.replay, demo.replay, service.txt), written
   // to dir.tmp, fsynced and renamed over dir (write_directory_atomically):
-  // a crash or power loss mid-write leaves the previous snapshot usable. Queued transitions are drained into the snapshot's
-  // queue file too (pending.replay), so nothing received is lost.
+  // a crash or power loss mid-write leaves the previous snapshot usable.
+  // Queued transitions are drained into the snapshot's queue file too
+  // (pending.replay), so nothing received is lost.
   void save(const std::filesystem::path& dir) const;
   // Loads a snapshot written by save() (dir.old when dir is missing after a
   // crash between the renames); throws SnapshotError or
