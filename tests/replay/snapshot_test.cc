@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "flatslide/replay_buffer.h"
 #include "replay_test_util.h"
@@ -134,7 +137,10 @@ TEST(SnapshotTest, UnsupportedVersionIsReported) {
   std::string bytes = saved(used_buffer());
   bytes[8] = 7;  // version is the little-endian u32 after the magic
   EXPECT_EQ(load_error(bytes),
-            "replay snapshot: version 7 is not supported (this build reads versions 1 and 2)");
+            "replay snapshot: version 7 is not supported (this build reads versions 1 to 3)");
+  bytes[8] = 0;
+  EXPECT_EQ(load_error(bytes),
+            "replay snapshot: version 0 is not supported (this build reads versions 1 to 3)");
 }
 
 TEST(SnapshotTest, FlippedBitIsReportedAsBadChecksum) {
@@ -172,27 +178,146 @@ TEST(SnapshotTest, FailedLoadLeavesTheBufferUnchanged) {
   EXPECT_EQ(b.stats().samples, before.samples);
 }
 
-// ArbitraryTD3's press actions need version 2; buffers without any keep
-// writing version 1 (readable by earlier builds).
-TEST(SnapshotTest, PressRecordsRoundTripAsVersion2AndPlainOnesStayVersion1) {
+TEST(SnapshotTest, EveryFieldRoundTripsInVersion3) {
   ReplayBuffer b(small_options());
-  Transition plain = make_transition(1);
-  Transition press = make_transition(2);
-  press.action.is_press = true;
-  press.action.chosen.object = -1;  // the pad hit no object
-  press.action.press = {{0.05, -0.03}, 0.08, 1.25};
-  b.insert(plain);
-  EXPECT_EQ(saved(b)[8], 1);
-  b.insert(press);
+  const Transition full = testing::every_field_transition();
+  const Transition terminal = testing::with_terminal(full);
+  b.insert(full);
+  b.insert(terminal);
   const std::string bytes = saved(b);
-  EXPECT_EQ(bytes[8], 2);
+  EXPECT_EQ(bytes[8], 3);
   ReplayBuffer restored(small_options());
   std::istringstream in(bytes);
   restored.load(in);
   ASSERT_EQ(restored.size(), 2u);
-  EXPECT_EQ(restored.at(0), plain);
-  EXPECT_EQ(restored.at(1), press);
-  EXPECT_EQ(restored.at(1).action.press.point.y, -0.03);
+  EXPECT_EQ(restored.at(0), full);
+  EXPECT_EQ(restored.at(1), terminal);
+  // operator== is the oracle: spot-check fields that drifted before.
+  EXPECT_EQ(restored.at(0).reward.fall, -0.5);
+  EXPECT_EQ(restored.at(0).reward.shaping, 0.125);
+  EXPECT_EQ(restored.at(0).action.press.point.y, -0.027);
+}
+
+// Snapshots written before version 3 (transition_fields.h), by a writer of
+// their layout spelled out here, independent of snapshot.cc.
+class LegacyWriter {
+ public:
+  void raw(const void* p, std::size_t n) {
+    const char* c = static_cast<const char*>(p);
+    for (std::size_t i = 0; i < n; ++i) hash_ = (hash_ ^ static_cast<uint8_t>(c[i])) * 1099511628211ull;
+    out_.append(c, n);
+  }
+  void u64(uint64_t v) {
+    for (int i = 0; i < 8; ++i) u8(static_cast<uint8_t>(v >> (8 * i)));
+  }
+  void u32(uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8(static_cast<uint8_t>(v >> (8 * i)));
+  }
+  void u8(uint8_t v) { raw(&v, 1); }
+  void f64(double v) { u64(std::bit_cast<uint64_t>(v)); }
+  void state(const StateRecord& s) {
+    f64(s.table.size_x);
+    f64(s.table.size_y);
+    for (bool g : s.table.graspable) u8(g);
+    u32(static_cast<uint32_t>(s.objects.size()));
+    for (const ObjectRecord& o : s.objects) {
+      u32(static_cast<uint32_t>(o.shape.kind));
+      for (double v : {o.shape.size_a, o.shape.size_b, o.shape.thickness, o.pose.x, o.pose.y,
+                       o.pose.yaw, o.z, o.tilt}) {
+        f64(v);
+      }
+      u8(o.fell);
+      u8(o.target);
+    }
+  }
+  void record(const Transition& t, uint32_t version) {
+    state(t.state);
+    u32(static_cast<uint32_t>(t.action.chosen.object));
+    for (double v : {t.action.chosen.distance, t.action.chosen.angle, t.action.executed_distance}) f64(v);
+    u8(t.action.executed);
+    for (double v : {t.reward.total, t.reward.sparse, t.reward.extra}) f64(v);
+    u32(static_cast<uint32_t>(t.reward.newly_graspable));
+    state(t.next);
+    u32(static_cast<uint32_t>(t.n_steps));
+    f64(t.n_step_return);
+    f64(t.discount);
+    u8(t.terminal);
+    u8(t.truncated);
+    u64(t.episode_id);
+    u32(static_cast<uint32_t>(t.step));
+    u32(static_cast<uint32_t>(t.actor_id));
+    u8(t.from_demo_state);
+    if (version < 2) return;
+    u8(t.action.is_press);
+    if (!t.action.is_press) return;
+    for (double v : {t.action.press.point.x, t.action.press.point.y, t.action.press.distance,
+                     t.action.press.angle}) {
+      f64(v);
+    }
+  }
+  // A whole snapshot of `items`: counters inserts = count, none evicted or sampled.
+  std::string snapshot(const std::vector<Transition>& items, uint32_t version) {
+    raw("FSREPLAY", 8);
+    u32(version);
+    u64(items.size());
+    u64(0);
+    u64(0);
+    const std::string rng = ReplayBuffer(small_options()).rng().state();
+    u32(static_cast<uint32_t>(rng.size()));
+    raw(rng.data(), rng.size());
+    u64(items.size());
+    for (const Transition& t : items) record(t, version);
+    u64(hash_);
+    return out_;
+  }
+
+ private:
+  std::string out_;
+  uint64_t hash_ = 14695981039346656037ull;
+};
+
+// What a version 1 or 2 snapshot gives back: the fields it never stored at
+// their defaults.
+Transition without_fall_and_shaping(Transition t) {
+  t.reward.fall = 0;
+  t.reward.shaping = 0;
+  return t;
+}
+
+std::vector<Transition> load_all(const std::string& bytes) {
+  ReplayBuffer b(small_options());
+  std::istringstream in(bytes);
+  b.load(in);
+  std::vector<Transition> out;
+  for (std::size_t i = 0; i < b.size(); ++i) out.push_back(b.at(i));
+  return out;
+}
+
+TEST(SnapshotTest, LoadsVersion1) {
+  Transition full = testing::every_field_transition();
+  full.action.is_press = false;
+  full.action.press = {};
+  const Transition terminal = testing::with_terminal(full);
+  const std::vector<Transition> got = load_all(LegacyWriter().snapshot({full, terminal}, 1));
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0], without_fall_and_shaping(full));
+  EXPECT_EQ(got[1], without_fall_and_shaping(terminal));
+}
+
+TEST(SnapshotTest, LoadsVersion2WithPressAndPlainRecords) {
+  const Transition press = testing::every_field_transition();
+  const Transition plain = make_transition(7, 3);
+  const std::vector<Transition> got = load_all(LegacyWriter().snapshot({press, plain}, 2));
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0], without_fall_and_shaping(press));
+  EXPECT_EQ(got[1], plain);
+}
+
+TEST(SnapshotTest, Version2RecordCutInItsPressFieldsIsTruncated) {
+  std::string bytes = LegacyWriter().snapshot({testing::every_field_transition()}, 2);
+  bytes.resize(bytes.size() - 8 - 1);  // the checksum and the press angle's last byte
+  EXPECT_NE(load_error(bytes).find("truncated while reading press"), std::string::npos)
+      << load_error(bytes);
 }
 
 }  // namespace

@@ -37,6 +37,12 @@ TEST(TransitionValidateTest, RejectsNonFiniteRewards) {
   t = make_transition(1);
   t.n_step_return = -kInf;
   EXPECT_EQ(validate(t), "n_step_return is -inf");
+  t = make_transition(1);
+  t.reward.fall = kNaN;
+  EXPECT_EQ(validate(t), "reward.fall is nan");
+  t = make_transition(1);
+  t.reward.shaping = kInf;
+  EXPECT_EQ(validate(t), "reward.shaping is inf");
 }
 
 TEST(TransitionValidateTest, RejectsAnObjectIndexOutOfRange) {
@@ -84,6 +90,64 @@ TEST(TransitionValidateTest, RejectsInconsistentEndFlags) {
   t = make_transition(1);
   t.n_steps = 0;
   EXPECT_EQ(validate(t), "n_steps 0 is below 1");
+}
+
+// operator== is the oracle of the round-trip tests: each field, changed
+// alone, must make two transitions differ.
+TEST(TransitionEqualityTest, EveryFieldCounts) {
+  using Change = void (*)(Transition&);
+  const Change changes[] = {
+      [](Transition& t) { t.state.table.size_x += 0.01; },
+      [](Transition& t) { t.state.table.size_y += 0.01; },
+      [](Transition& t) { t.state.table.graspable[2] = !t.state.table.graspable[2]; },
+      [](Transition& t) { t.state.objects.pop_back(); },
+      [](Transition& t) { t.state.objects[0].shape.kind = ShapeKind::kDisc; },
+      [](Transition& t) { t.state.objects[0].shape.size_a += 0.01; },
+      [](Transition& t) { t.state.objects[0].shape.size_b += 0.01; },
+      [](Transition& t) { t.state.objects[0].shape.thickness += 0.001; },
+      [](Transition& t) { t.state.objects[1].pose.x += 0.01; },
+      [](Transition& t) { t.state.objects[1].pose.y += 0.01; },
+      [](Transition& t) { t.state.objects[1].pose.yaw += 0.01; },
+      [](Transition& t) { t.state.objects[1].z += 0.01; },
+      [](Transition& t) { t.state.objects[1].tilt += 0.01; },
+      [](Transition& t) { t.state.objects[1].fell = !t.state.objects[1].fell; },
+      [](Transition& t) { t.state.objects[1].target = !t.state.objects[1].target; },
+      [](Transition& t) { t.next.table.size_x += 0.01; },
+      [](Transition& t) { t.next.objects[0].pose.x += 0.01; },
+      [](Transition& t) { t.next.objects[0].fell = !t.next.objects[0].fell; },
+      [](Transition& t) { t.action.chosen.object = 0; },
+      [](Transition& t) { t.action.chosen.distance += 0.01; },
+      [](Transition& t) { t.action.chosen.angle += 0.01; },
+      [](Transition& t) { t.action.executed_distance += 0.01; },
+      [](Transition& t) { t.action.executed = false; },
+      [](Transition& t) { t.action.is_press = false; },
+      [](Transition& t) { t.action.press.point.x += 0.01; },
+      [](Transition& t) { t.action.press.point.y += 0.01; },
+      [](Transition& t) { t.action.press.distance += 0.01; },
+      [](Transition& t) { t.action.press.angle += 0.01; },
+      [](Transition& t) { t.reward.total += 1; },
+      [](Transition& t) { t.reward.sparse += 1; },
+      [](Transition& t) { t.reward.fall += 1; },
+      [](Transition& t) { t.reward.shaping += 1; },
+      [](Transition& t) { t.reward.extra += 1; },
+      [](Transition& t) { t.reward.newly_graspable += 1; },
+      [](Transition& t) { t.n_steps += 1; },
+      [](Transition& t) { t.n_step_return += 1; },
+      [](Transition& t) { t.discount /= 2; },
+      [](Transition& t) { t.terminal = true; },
+      [](Transition& t) { t.truncated = false; },
+      [](Transition& t) { t.episode_id += 1; },
+      [](Transition& t) { t.step += 1; },
+      [](Transition& t) { t.actor_id += 1; },
+      [](Transition& t) { t.from_demo_state = false; },
+  };
+  const Transition base = testing::every_field_transition();
+  EXPECT_TRUE(base == testing::every_field_transition());
+  for (std::size_t i = 0; i < std::size(changes); ++i) {
+    Transition changed = base;
+    changes[i](changed);
+    EXPECT_FALSE(changed == base) << "change " << i;
+  }
 }
 
 TEST(StateRecordTest, MakeStateAndBackKeepShapesPosesAndFlags) {

@@ -1,9 +1,13 @@
 // ReplayBuffer::save / load: the versioned binary snapshot (format in
 // replay_buffer.h).
+#include <array>
 #include <cstring>
+#include <string_view>
 
 #include "binary_io.h"
 #include "flatslide/replay_buffer.h"
+#include "flatslide/transition_fields.h"
+#include "snapshot_legacy.h"
 
 namespace flatslide {
 namespace {
@@ -12,125 +16,114 @@ using replay_io::Reader;
 using replay_io::Writer;
 
 constexpr char kMagic[8] = {'F', 'S', 'R', 'E', 'P', 'L', 'A', 'Y'};
-// Version 1: records without the press fields. Version 2 (ArbitraryTD3's
-// press-and-drag actions): every record ends with u8 is_press and, when set,
-// 4 x f64 press (point.x, point.y, distance, angle). save() writes version 1
-// when no record is a press (byte-identical to earlier builds, readable by
-// them), version 2 otherwise; load() reads both.
-constexpr uint32_t kVersionPlain = 1;
-constexpr uint32_t kVersionPress = 2;
+// Version 3: every field of transition_fields.h (src/snapshot_legacy.h reads
+// versions 1 and 2). save() always writes version 3: builds from before it
+// cannot read the files it writes.
+constexpr uint32_t kVersion = 3;
 constexpr std::size_t kMaxRngText = 1 << 16;  // bytes; mt19937_64 needs about 6 KB
 
-void write_state(Writer& w, const StateRecord& s) {
-  w.f64(s.table.size_x);
-  w.f64(s.table.size_y);
-  for (bool g : s.table.graspable) w.flag(g);
-  w.u32(static_cast<uint32_t>(s.objects.size()));
-  for (const ObjectRecord& o : s.objects) {
-    w.i32(static_cast<int32_t>(o.shape.kind));
-    w.f64(o.shape.size_a);
-    w.f64(o.shape.size_b);
-    w.f64(o.shape.thickness);
-    w.f64(o.pose.x);
-    w.f64(o.pose.y);
-    w.f64(o.pose.yaw);
-    w.f64(o.z);
-    w.f64(o.tilt);
-    w.flag(o.fell);
-    w.flag(o.target);
-  }
+// The names of the lists in record order. A version 3 file holds exactly
+// these fields: when the lists change, the file layout changes with them.
+#define FLATSLIDE_NAME(name, member) #name ","
+#define FLATSLIDE_FLAG_NAME(octet, bit, member) #bit ","
+constexpr std::string_view kLayout =
+    FLATSLIDE_STATE_VALUES(FLATSLIDE_NAME) FLATSLIDE_OBJECT_VALUES(FLATSLIDE_NAME)
+        FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_FLAG_NAME) FLATSLIDE_TRANSITION_VALUES(FLATSLIDE_NAME)
+            FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_FLAG_NAME);
+#undef FLATSLIDE_NAME
+#undef FLATSLIDE_FLAG_NAME
+
+// fnv1a(kLayout) of version 3.
+constexpr uint64_t kLayoutV3 = 0xfa35a17e9e0c8331ull;
+
+constexpr uint64_t fnv1a(std::string_view s) {
+  uint64_t h = replay_io::kFnvOffset;
+  for (char c : s) h = (h ^ static_cast<uint8_t>(c)) * replay_io::kFnvPrime;
+  return h;
+}
+static_assert(fnv1a(kLayout) == kLayoutV3,
+              "the fields of transition_fields.h changed, so version 3 snapshots would be misread: "
+              "give the new layout a new kVersion, keep a reader for version 3 (snapshot_legacy.h) "
+              "and set kLayoutV3 to the new fingerprint");
+
+// One encoding per member type (a member of another type does not compile).
+template <class T>
+void put(Writer&, const T&) = delete;
+void put(Writer& w, double v) { w.f64(v); }
+void put(Writer& w, int v) { w.i32(v); }
+void put(Writer& w, uint64_t v) { w.u64(v); }
+void put(Writer& w, bool v) { w.flag(v); }
+void put(Writer& w, ShapeKind v) { w.i32(static_cast<int32_t>(v)); }
+void put(Writer& w, const std::array<bool, 4>& v) {
+  for (bool b : v) w.flag(b);
 }
 
-void write_press(Writer& w, const ActionRecord& a) {
-  w.flag(a.is_press);
-  if (!a.is_press) return;
-  w.f64(a.press.point.x);
-  w.f64(a.press.point.y);
-  w.f64(a.press.distance);
-  w.f64(a.press.angle);
+void get(Reader& r, double& v, const char* what) { v = r.f64(what); }
+void get(Reader& r, int& v, const char* what) { v = r.i32(what); }
+void get(Reader& r, uint64_t& v, const char* what) { v = r.u64(what); }
+void get(Reader& r, bool& v, const char* what) { v = r.flag(what); }
+// Unknown kinds are left to validate(), which names the record.
+void get(Reader& r, ShapeKind& v, const char* what) { v = static_cast<ShapeKind>(r.i32(what)); }
+void get(Reader& r, std::array<bool, 4>& v, const char* what) {
+  for (bool& b : v) b = r.flag(what);
 }
 
-void read_press(Reader& r, ActionRecord& a) {
-  a.is_press = r.flag("press flag");
-  if (!a.is_press) return;
-  a.press.point.x = r.f64("press");
-  a.press.point.y = r.f64("press");
-  a.press.distance = r.f64("press");
-  a.press.angle = r.f64("press");
+// Each function below names its record `rec`.
+#define FLATSLIDE_PUT(name, member) put(w, rec.member);
+#define FLATSLIDE_PUT_FLAG(octet, bit, member) put(w, rec.member);
+#define FLATSLIDE_GET(name, member) get(r, rec.member, #name);
+#define FLATSLIDE_GET_FLAG(octet, bit, member) get(r, rec.member, #bit);
+
+void write_object(Writer& w, const ObjectRecord& rec) {
+  FLATSLIDE_OBJECT_VALUES(FLATSLIDE_PUT)
+  FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_PUT_FLAG)
 }
 
-void write_transition(Writer& w, const Transition& t, uint32_t version) {
-  write_state(w, t.state);
-  w.i32(t.action.chosen.object);
-  w.f64(t.action.chosen.distance);
-  w.f64(t.action.chosen.angle);
-  w.f64(t.action.executed_distance);
-  w.flag(t.action.executed);
-  w.f64(t.reward.total);
-  w.f64(t.reward.sparse);
-  w.f64(t.reward.extra);
-  w.i32(t.reward.newly_graspable);
-  write_state(w, t.next);
-  w.i32(t.n_steps);
-  w.f64(t.n_step_return);
-  w.f64(t.discount);
-  w.flag(t.terminal);
-  w.flag(t.truncated);
-  w.u64(t.episode_id);
-  w.i32(t.step);
-  w.i32(t.actor_id);
-  w.flag(t.from_demo_state);
-  if (version >= kVersionPress) write_press(w, t.action);
+void write_state(Writer& w, const StateRecord& rec) {
+  FLATSLIDE_STATE_VALUES(FLATSLIDE_PUT)
+  w.u32(static_cast<uint32_t>(rec.objects.size()));
+  for (const ObjectRecord& o : rec.objects) write_object(w, o);
 }
 
-void read_state(Reader& r, StateRecord& s) {
-  s.table.size_x = r.f64("table size");
-  s.table.size_y = r.f64("table size");
-  for (bool& g : s.table.graspable) g = r.flag("table graspable flags");
+void read_object(Reader& r, ObjectRecord& rec) {
+  FLATSLIDE_OBJECT_VALUES(FLATSLIDE_GET)
+  FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_GET_FLAG)
+}
+
+void read_state(Reader& r, StateRecord& rec) {
+  FLATSLIDE_STATE_VALUES(FLATSLIDE_GET)
   const uint32_t n = r.u32("object count");
   if (n > static_cast<uint32_t>(kMaxObjects)) {
     throw SnapshotError("replay snapshot: a state has " + std::to_string(n) + " objects (at most " +
                         std::to_string(kMaxObjects) + ")");
   }
-  s.objects.resize(n);
-  for (ObjectRecord& o : s.objects) {
-    o.shape.kind = static_cast<ShapeKind>(r.i32("shape kind"));
-    o.shape.size_a = r.f64("shape");
-    o.shape.size_b = r.f64("shape");
-    o.shape.thickness = r.f64("shape");
-    o.pose.x = r.f64("pose");
-    o.pose.y = r.f64("pose");
-    o.pose.yaw = r.f64("pose");
-    o.z = r.f64("object z");
-    o.tilt = r.f64("object tilt");
-    o.fell = r.flag("object fell flag");
-    o.target = r.flag("object target flag");
-  }
+  rec.objects.resize(n);
+  for (ObjectRecord& o : rec.objects) read_object(r, o);
 }
 
-void read_transition(Reader& r, Transition& t, uint32_t version) {
-  read_state(r, t.state);
-  t.action.chosen.object = r.i32("action");
-  t.action.chosen.distance = r.f64("action");
-  t.action.chosen.angle = r.f64("action");
-  t.action.executed_distance = r.f64("action");
-  t.action.executed = r.flag("action executed flag");
-  t.reward.total = r.f64("reward");
-  t.reward.sparse = r.f64("reward");
-  t.reward.extra = r.f64("reward");
-  t.reward.newly_graspable = r.i32("reward");
-  read_state(r, t.next);
-  t.n_steps = r.i32("n_steps");
-  t.n_step_return = r.f64("n_step_return");
-  t.discount = r.f64("discount");
-  t.terminal = r.flag("terminal flag");
-  t.truncated = r.flag("truncated flag");
-  t.episode_id = r.u64("episode id");
-  t.step = r.i32("step");
-  t.actor_id = r.i32("actor id");
-  t.from_demo_state = r.flag("from_demo_state flag");
-  if (version >= kVersionPress) read_press(r, t.action);
+// Record: state, next, then the Transition lists in order.
+void write_transition(Writer& w, const Transition& rec) {
+  write_state(w, rec.state);
+  write_state(w, rec.next);
+  FLATSLIDE_TRANSITION_VALUES(FLATSLIDE_PUT)
+  FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_PUT_FLAG)
 }
+
+void read_transition(Reader& r, Transition& rec, uint32_t version) {
+  if (version < kVersion) {
+    replay_io::legacy::read_transition(r, rec, version);
+    return;
+  }
+  read_state(r, rec.state);
+  read_state(r, rec.next);
+  FLATSLIDE_TRANSITION_VALUES(FLATSLIDE_GET)
+  FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_GET_FLAG)
+}
+
+#undef FLATSLIDE_PUT
+#undef FLATSLIDE_PUT_FLAG
+#undef FLATSLIDE_GET
+#undef FLATSLIDE_GET_FLAG
 
 uint32_t read_header(Reader& r) {
   char magic[8];
@@ -139,9 +132,9 @@ uint32_t read_header(Reader& r) {
     throw SnapshotError("replay snapshot: bad magic (not a FSREPLAY file)");
   }
   const uint32_t version = r.u32("version");
-  if (version != kVersionPlain && version != kVersionPress) {
+  if (version < replay_io::legacy::kVersionPlain || version > kVersion) {
     throw SnapshotError("replay snapshot: version " + std::to_string(version) +
-                        " is not supported (this build reads versions 1 and 2)");
+                        " is not supported (this build reads versions 1 to 3)");
   }
   return version;
 }
@@ -151,17 +144,14 @@ uint32_t read_header(Reader& r) {
 void ReplayBuffer::save(std::ostream& out) const {
   Writer w(out);
   w.bytes(kMagic, 8);
-  bool press = false;
-  for (const Transition& t : items_) press = press || t.action.is_press;
-  const uint32_t version = press ? kVersionPress : kVersionPlain;
-  w.u32(version);
+  w.u32(kVersion);
   const RateLimiterCounters& c = limiter_.counters();
   w.i64(c.inserts);
   w.i64(c.deletes);
   w.i64(c.samples);
   w.text(rng_.state());
   w.u64(items_.size());
-  for (const Transition& t : items_) write_transition(w, t, version);
+  for (const Transition& t : items_) write_transition(w, t);
   const uint64_t hash = w.hash();
   w.u64(hash);
   if (!out) throw std::runtime_error("ReplayBuffer::save: the stream failed");

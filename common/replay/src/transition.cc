@@ -65,8 +65,8 @@ bool same(const ActionRecord& a, const ActionRecord& b) {
          a.press.distance == b.press.distance && a.press.angle == b.press.angle;
 }
 bool same(const StepReward& a, const StepReward& b) {
-  return a.total == b.total && a.sparse == b.sparse && a.extra == b.extra &&
-         a.newly_graspable == b.newly_graspable;
+  return a.total == b.total && a.sparse == b.sparse && a.fall == b.fall &&
+         a.shaping == b.shaping && a.extra == b.extra && a.newly_graspable == b.newly_graspable;
 }
 
 }  // namespace

@@ -95,11 +95,11 @@ std::string check_action(const ActionRecord& a, size_t objects) {
 }
 
 std::string check_returns(const Transition& t) {
-  const double values[] = {t.reward.total, t.reward.sparse, t.reward.extra, t.n_step_return,
-                           t.discount};
-  const char* names[] = {"reward.total", "reward.sparse", "reward.extra", "n_step_return",
-                         "discount"};
-  for (int i = 0; i < 5; ++i) {
+  const double values[] = {t.reward.total, t.reward.sparse, t.reward.fall, t.reward.shaping,
+                           t.reward.extra, t.n_step_return, t.discount};
+  const char* names[] = {"reward.total", "reward.sparse", "reward.fall", "reward.shaping",
+                         "reward.extra", "n_step_return", "discount"};
+  for (int i = 0; i < 7; ++i) {
     if (std::string e = finite(names[i], values[i]); !e.empty()) return e;
   }
   if (t.n_steps < 1) return "n_steps " + std::to_string(t.n_steps) + " is below 1";

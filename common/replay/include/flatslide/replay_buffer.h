@@ -99,13 +99,20 @@ class ReplayBuffer {
   const ReplayRng& rng() const { return rng_; }
 
   // Snapshot (src/snapshot.cc), all integers little-endian:
-  //   "FSREPLAY" (8 bytes), u32 version (1; 2 when a record is a press,
-  //   each record then ending with its press fields: src/snapshot.cc),
+  //   "FSREPLAY" (8 bytes), u32 version (3),
   //   limiter counters (3 x i64: inserts, deletes = evictions, samples),
   //   generator state (u32 length + text), u64 count,
-  //   count records (fields in declaration order; doubles as their 8 raw
-  //   bytes, bools as u8, object arrays as u32 length + records),
-  //   u64 FNV-1a hash of every byte before it.
+  //   count records, u64 FNV-1a hash of every byte before it.
+  // A version 3 record holds every field of flatslide/transition_fields.h:
+  // state, next (each: FLATSLIDE_STATE_VALUES, u32 object count, per object
+  // FLATSLIDE_OBJECT_VALUES then _FLAGS), then FLATSLIDE_TRANSITION_VALUES
+  // and _FLAGS, each list in its order; doubles as their 8 raw bytes, int
+  // and ShapeKind as i32, uint64 as u64, bools as u8, table.graspable as 4
+  // x u8. save() always writes version 3, which builds older than it cannot
+  // read. load() also reads versions 1 and 2 (src/snapshot_legacy.h: fields
+  // in declaration order without reward.fall and reward.shaping; version 2
+  // adds u8 is_press and, when set, the 4 x f64 press at the end of each
+  // record); the fields they lack get their defaults (0, false).
   // save() throws std::runtime_error when the stream fails. load() replaces
   // contents, counters and generator state (the options stay this
   // buffer's; a snapshot larger than the caps loses its oldest items, as
