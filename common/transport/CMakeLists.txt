@@ -8,7 +8,8 @@ add_library(flatslide_transport
   src/endpoints.cc
   src/node.cc
   src/convert.cc
-  src/convert_state.cc)
+  src/convert_state.cc
+  src/idl_limits.cc)
 target_include_directories(flatslide_transport PUBLIC include PRIVATE src)
 target_link_libraries(flatslide_transport
   PUBLIC flatslide_protocol flatslide_config

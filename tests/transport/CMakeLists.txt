@@ -1,11 +1,18 @@
 # Transport tests: round trips through DDS in one process, rejection of raw
-# invalid samples, config errors; the netns test runs two processes on two
+# invalid samples, config errors; the conversion alone, without DDS
+# (transport_convert_test); the netns test runs two processes on two
 # network namespaces (label "netns", needs root and `ip netns`).
 flatslide_test(transport_test
   SOURCES roundtrip_test.cc reject_test.cc config_test.cc test_util.cc
   LIBS flatslide_transport flatslide_idl_dds)
 # The reject tests write raw IDL samples through the internal endpoints.
 target_include_directories(transport_test PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/src)
+
+# Conversion only, no DDS participant: safe to run beside other runs.
+flatslide_test(transport_convert_test
+  SOURCES convert_test.cc
+  LIBS flatslide_transport flatslide_idl_dds)
+target_include_directories(transport_convert_test PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/src)
 
 add_executable(transport_probe transport_probe.cc)
 target_link_libraries(transport_probe PRIVATE flatslide_transport flatslide_warnings)

@@ -1,58 +1,92 @@
-// Transitions (states, objects, action, reward) between protocol and IDL form.
+// Transitions (states, objects, action, reward) between protocol and IDL
+// form, field by field from the one definition in transition_fields.h: the
+// IDL member of each field has the field's name (and must have its wire
+// type, checked below), so a field added there is converted here or the
+// build fails.
+#include <array>
 #include <string>
+#include <string_view>
+#include <type_traits>
 
 #include "convert.h"
+#include "flatslide/transition_fields.h"
 
 namespace flatslide::transport {
 namespace {
 
-uint8_t object_flags(const ObjectRecord& o) {
-  return static_cast<uint8_t>((o.fell ? msg::OBJECT_FELL : 0) | (o.target ? msg::OBJECT_TARGET : 0));
+// The IDL type of each member type: numbers as they are, enums and bool
+// arrays as octets.
+template <class T>
+  requires std::is_arithmetic_v<T>
+T wire(T v) {
+  return v;
+}
+uint8_t wire(ShapeKind k) { return static_cast<uint8_t>(k); }
+uint8_t wire(const std::array<bool, 4>& edges) {  // bit i: edge i
+  uint8_t bits = 0;
+  for (std::size_t i = 0; i < edges.size(); ++i) bits |= static_cast<uint8_t>(edges[i] << i);
+  return bits;
 }
 
+// Back: "" or what does not fit. A wire type other than the member's does
+// not compile.
+template <class T>
+  requires std::is_arithmetic_v<T>
+std::string unwire(T w, T& out) {
+  out = w;
+  return {};
+}
+std::string unwire(uint8_t w, ShapeKind& out) {
+  if (w >= kAllShapeKinds.size()) return "shape kind " + std::to_string(w) + " is no shape";
+  out = static_cast<ShapeKind>(w);
+  return {};
+}
+std::string unwire(uint8_t w, std::array<bool, 4>& edges) {
+  if (w >= 1u << edges.size()) return "table_graspable has bits beyond the 4 edges";
+  for (std::size_t i = 0; i < edges.size(); ++i) edges[i] = (w >> i) & 1;
+  return {};
+}
+
+// The functions below name their input `in` and output `out`.
+#define FLATSLIDE_TO_IDL(name, member)                                                        \
+  static_assert(std::is_same_v<std::remove_cvref_t<decltype(out.name())>,                      \
+                               decltype(wire(in.member))>,                                     \
+                "idl/flatslide.idl gives " #name " another type than its member's wire type"); \
+  out.name(wire(in.member));
+#define FLATSLIDE_FROM_IDL(name, member) \
+  if (std::string e = unwire(in.name(), out.member); !e.empty()) return e;
+// Each struct packs its bools into one octet, `flags`.
+#define FLATSLIDE_BIT(octet, bit, member) \
+  static_assert(std::string_view(#octet) == "flags", #bit ": the IDL packs flags into `flags`");
+#define FLATSLIDE_MASK(octet, bit, member) | msg::bit
+#define FLATSLIDE_SET_BIT(octet, bit, member) | (in.member ? msg::bit : 0)
+#define FLATSLIDE_GET_BIT(octet, bit, member) out.member = (in.octet() & msg::bit) != 0;
+
+FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_BIT)
+FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_BIT)
+constexpr uint8_t kObjectFlags = 0 FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_MASK);
+constexpr uint8_t kTransitionFlags = 0 FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_MASK);
+
 void object_to_idl(const ObjectRecord& in, msg::ObjectRecord& out) {
-  out.shape_kind(static_cast<uint8_t>(in.shape.kind));
-  out.size_a(in.shape.size_a);
-  out.size_b(in.shape.size_b);
-  out.thickness(in.shape.thickness);
-  out.x(in.pose.x);
-  out.y(in.pose.y);
-  out.yaw(in.pose.yaw);
-  out.z(in.z);
-  out.tilt(in.tilt);
-  out.flags(object_flags(in));
+  FLATSLIDE_OBJECT_VALUES(FLATSLIDE_TO_IDL)
+  out.flags(static_cast<uint8_t>(0 FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_SET_BIT)));
 }
 
 std::string object_from_idl(const msg::ObjectRecord& in, ObjectRecord& out) {
-  if (in.shape_kind() >= kAllShapeKinds.size()) return "shape kind " + std::to_string(in.shape_kind()) + " is no shape";
-  if (in.flags() & ~(msg::OBJECT_FELL | msg::OBJECT_TARGET)) return "unknown object flags";
-  out.shape.kind = static_cast<ShapeKind>(in.shape_kind());
-  out.shape.size_a = in.size_a();
-  out.shape.size_b = in.size_b();
-  out.shape.thickness = in.thickness();
-  out.pose = {in.x(), in.y(), in.yaw()};
-  out.z = in.z();
-  out.tilt = in.tilt();
-  out.fell = (in.flags() & msg::OBJECT_FELL) != 0;
-  out.target = (in.flags() & msg::OBJECT_TARGET) != 0;
+  if (in.flags() & ~kObjectFlags) return "unknown object flags";
+  FLATSLIDE_OBJECT_VALUES(FLATSLIDE_FROM_IDL)
+  FLATSLIDE_OBJECT_FLAGS(FLATSLIDE_GET_BIT)
   return {};
 }
 
 void state_to_idl(const StateRecord& in, msg::StateRecord& out) {
-  out.table_size_x(in.table.size_x);
-  out.table_size_y(in.table.size_y);
-  uint8_t edges = 0;
-  for (std::size_t i = 0; i < in.table.graspable.size(); ++i) edges |= static_cast<uint8_t>(in.table.graspable[i] << i);
-  out.table_graspable(edges);
+  FLATSLIDE_STATE_VALUES(FLATSLIDE_TO_IDL)
   out.objects().resize(in.objects.size());
   for (std::size_t i = 0; i < in.objects.size(); ++i) object_to_idl(in.objects[i], out.objects()[i]);
 }
 
 std::string state_from_idl(const msg::StateRecord& in, StateRecord& out) {
-  if (in.table_graspable() >= 16) return "table_graspable has bits beyond the 4 edges";
-  out.table.size_x = in.table_size_x();
-  out.table.size_y = in.table_size_y();
-  for (std::size_t i = 0; i < out.table.graspable.size(); ++i) out.table.graspable[i] = (in.table_graspable() >> i) & 1;
+  FLATSLIDE_STATE_VALUES(FLATSLIDE_FROM_IDL)
   out.objects.resize(in.objects().size());
   for (std::size_t i = 0; i < out.objects.size(); ++i) {
     std::string e = object_from_idl(in.objects()[i], out.objects[i]);
@@ -61,67 +95,37 @@ std::string state_from_idl(const msg::StateRecord& in, StateRecord& out) {
   return {};
 }
 
-void action_reward_to_idl(const Transition& in, msg::Transition& out) {
-  out.action_object(in.action.chosen.object);
-  out.action_distance(in.action.chosen.distance);
-  out.action_angle(in.action.chosen.angle);
-  out.action_executed_distance(in.action.executed_distance);
-  out.action_executed(in.action.executed);
-  out.reward_total(in.reward.total);
-  out.reward_sparse(in.reward.sparse);
-  out.reward_fall(in.reward.fall);
-  out.reward_shaping(in.reward.shaping);
-  out.reward_extra(in.reward.extra);
-  out.reward_newly_graspable(in.reward.newly_graspable);
+void values_to_idl(const Transition& in, msg::Transition& out) {
+  FLATSLIDE_TRANSITION_VALUES(FLATSLIDE_TO_IDL)
+  out.flags(static_cast<uint8_t>(0 FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_SET_BIT)));
 }
 
-void action_reward_from_idl(const msg::Transition& in, Transition& out) {
-  out.action.chosen = {in.action_object(), in.action_distance(), in.action_angle()};
-  out.action.executed_distance = in.action_executed_distance();
-  out.action.executed = in.action_executed();
-  out.reward.total = in.reward_total();
-  out.reward.sparse = in.reward_sparse();
-  out.reward.fall = in.reward_fall();
-  out.reward.shaping = in.reward_shaping();
-  out.reward.extra = in.reward_extra();
-  out.reward.newly_graspable = in.reward_newly_graspable();
+std::string values_from_idl(const msg::Transition& in, Transition& out) {
+  if (in.flags() & ~kTransitionFlags) return "unknown transition flags";
+  FLATSLIDE_TRANSITION_VALUES(FLATSLIDE_FROM_IDL)
+  FLATSLIDE_TRANSITION_FLAGS(FLATSLIDE_GET_BIT)
+  return {};
 }
 
-constexpr uint8_t kTransitionFlags =
-    msg::TRANSITION_TERMINAL | msg::TRANSITION_TRUNCATED | msg::TRANSITION_FROM_DEMO_STATE;
+#undef FLATSLIDE_TO_IDL
+#undef FLATSLIDE_FROM_IDL
+#undef FLATSLIDE_BIT
+#undef FLATSLIDE_MASK
+#undef FLATSLIDE_SET_BIT
+#undef FLATSLIDE_GET_BIT
 
 }  // namespace
 
 void to_idl(const Transition& in, msg::Transition& out) {
   state_to_idl(in.state, out.state());
-  action_reward_to_idl(in, out);
   state_to_idl(in.next, out.next());
-  out.n_steps(in.n_steps);
-  out.n_step_return(in.n_step_return);
-  out.discount(in.discount);
-  out.flags(static_cast<uint8_t>((in.terminal ? msg::TRANSITION_TERMINAL : 0) |
-                                 (in.truncated ? msg::TRANSITION_TRUNCATED : 0) |
-                                 (in.from_demo_state ? msg::TRANSITION_FROM_DEMO_STATE : 0)));
-  out.episode_id(in.episode_id);
-  out.step(in.step);
-  out.actor_id(in.actor_id);
+  values_to_idl(in, out);
 }
 
 std::string from_idl(const msg::Transition& in, Transition& out) {
   if (std::string e = state_from_idl(in.state(), out.state); !e.empty()) return "state." + e;
   if (std::string e = state_from_idl(in.next(), out.next); !e.empty()) return "next." + e;
-  if (in.flags() & ~kTransitionFlags) return "unknown transition flags";
-  action_reward_from_idl(in, out);
-  out.n_steps = in.n_steps();
-  out.n_step_return = in.n_step_return();
-  out.discount = in.discount();
-  out.terminal = (in.flags() & msg::TRANSITION_TERMINAL) != 0;
-  out.truncated = (in.flags() & msg::TRANSITION_TRUNCATED) != 0;
-  out.from_demo_state = (in.flags() & msg::TRANSITION_FROM_DEMO_STATE) != 0;
-  out.episode_id = in.episode_id();
-  out.step = in.step();
-  out.actor_id = in.actor_id();
-  return {};
+  return values_from_idl(in, out);
 }
 
 }  // namespace flatslide::transport
