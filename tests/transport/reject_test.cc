@@ -57,7 +57,8 @@ TEST_F(Reject, WrongProtocolVersion) {
   msg::WeightsPacket bad;
   to_idl(good, bad);
   bad.protocol_version(protocol::kProtocolVersion + 1);
-  expect_dropped(*raw, reader, bad, good, "protocol_version 2");
+  expect_dropped(*raw, reader, bad, good,
+                 "protocol_version " + std::to_string(protocol::kProtocolVersion + 1));
 }
 
 TEST_F(Reject, BadWeightsChecksum) {

@@ -26,8 +26,10 @@
 
 namespace flatslide::protocol {
 
-// Every message carries it; a receiver drops any other value.
-inline constexpr uint32_t kProtocolVersion = 1;
+// Every message carries it; a receiver drops any other value. 2: the
+// transition carries the press-and-drag fields (idl/flatslide.idl), so a
+// process of an older build is refused instead of misread.
+inline constexpr uint32_t kProtocolVersion = 2;
 // Absurd-length guards (a receiver drops a message above them).
 inline constexpr std::size_t kMaxBatchTransitions = 4096;
 inline constexpr std::size_t kMaxWeightsBytes = std::size_t{64} << 20;
