@@ -8,6 +8,6 @@ target_link_libraries(flatslide_learner PUBLIC flatslide_algo flatslide_protocol
 
 if(TARGET flatslide_transport)
   add_executable(learner src/main.cc)
-  target_link_libraries(learner PRIVATE flatslide_cluster flatslide_warnings)
+  target_link_libraries(learner PRIVATE flatslide_cluster flatslide_fsutil flatslide_warnings)
   flatslide_help_test(learner)
 endif()

@@ -11,6 +11,6 @@ target_link_libraries(flatslide_replay_service PUBLIC flatslide_replay flatslide
 
 if(TARGET flatslide_transport)
   add_executable(replay src/main.cc)
-  target_link_libraries(replay PRIVATE flatslide_cluster Threads::Threads flatslide_warnings)
+  target_link_libraries(replay PRIVATE flatslide_cluster flatslide_fsutil Threads::Threads flatslide_warnings)
   flatslide_help_test(replay)
 endif()

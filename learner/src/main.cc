@@ -6,6 +6,7 @@
 #include <fstream>
 #include <thread>
 
+#include "flatslide/atomic_dir.h"
 #include "flatslide/cluster_config.h"
 #include "flatslide/process.h"
 #include "flatslide/process_main.h"
@@ -159,8 +160,7 @@ struct LearnerProcess {
   }
 
   int run(bool resume) {
-    if (resume && (std::filesystem::exists(checkpoint_dir / "learner.txt") ||
-                   std::filesystem::exists(checkpoint_dir.string() + ".old"))) {
+    if (resume && std::filesystem::exists(readable_directory(checkpoint_dir) / "learner.txt")) {
       core.load(checkpoint_dir);
       log_line(who, "resumed " + checkpoint_dir.string() + " at update " +
                         std::to_string(core.counters().updates) + ", weights v" +

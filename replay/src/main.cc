@@ -10,6 +10,7 @@
 #include <memory>
 #include <thread>
 
+#include "flatslide/atomic_dir.h"
 #include "flatslide/cluster_config.h"
 #include "flatslide/demonstrations.h"
 #include "flatslide/process.h"
@@ -83,8 +84,7 @@ struct ReplayProcess {
         heartbeat(node, "replay", 0, incarnation, s.cluster.status_period) {}
 
   void start(bool resume) {
-    if (resume && (std::filesystem::exists(snapshot_dir / "service.txt") ||
-                   std::filesystem::exists(snapshot_dir.string() + ".old"))) {
+    if (resume && std::filesystem::exists(readable_directory(snapshot_dir) / "service.txt")) {
       service.load(snapshot_dir);
       const auto f = service.figures();
       log_line(who, "resumed the snapshot in " + snapshot_dir.string() + ": " +
