@@ -51,7 +51,7 @@ endfunction()
 # FLATSLIDE_ONLY (a list of folders) builds a subset, for work in progress.
 set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")
 set(components
-    idl common/geometry common/scene common/config common/task common/sim
+    idl common/geometry common/cli common/scene common/config common/task common/sim
     common/masks common/nn common/env common/scenegen common/render common/expert
     common/replay common/algo common/trainer common/curriculum common/protocol common/transport
     common/weights actor replay learner evaluator common/cluster tools bench)
