@@ -2,20 +2,22 @@
 
 # make_suites: generates the evaluation suites deploy/suites/*.yaml.
 add_executable(make_suites make_suites.cc)
-target_link_libraries(make_suites PRIVATE flatslide_scenegen flatslide_config flatslide_warnings)
+target_link_libraries(make_suites PRIVATE flatslide_cli flatslide_scenegen flatslide_config flatslide_warnings)
 
 # render_scene: a scene file or one scene of a suite file to PNG.
 add_executable(render_scene render_scene.cc)
 target_link_libraries(render_scene
-  PRIVATE flatslide_render flatslide_scenegen flatslide_config opencv_imgcodecs flatslide_warnings)
+  PRIVATE flatslide_cli flatslide_render flatslide_scenegen flatslide_config opencv_imgcodecs flatslide_warnings)
 
 flatslide_help_test(make_suites)
+flatslide_bad_flag_test(make_suites --only x9)
 flatslide_help_test(render_scene)
+flatslide_bad_flag_test(render_scene --index 1.5)
 
 # run_episode: one episode of a policy, drawn step by step, plus its masks.
 if(TARGET flatslide_expert AND TARGET flatslide_trainer)
   add_executable(run_episode run_episode.cc)
-  target_link_libraries(run_episode PRIVATE flatslide_trainer flatslide_expert flatslide_render
+  target_link_libraries(run_episode PRIVATE flatslide_cli flatslide_trainer flatslide_expert flatslide_render
     flatslide_masks flatslide_config opencv_imgcodecs flatslide_warnings)
   flatslide_help_test(run_episode)
 endif()
@@ -23,34 +25,38 @@ endif()
 # train: the in-process trainer.
 if(TARGET flatslide_trainer)
   add_executable(train train.cc)
-  target_link_libraries(train PRIVATE flatslide_trainer flatslide_warnings)
+  target_link_libraries(train PRIVATE flatslide_cli flatslide_trainer flatslide_warnings)
   flatslide_help_test(train)
+  flatslide_bad_flag_test(train --steps 12x)
 endif()
 
 # plot_metrics: the learning curve of a run as a PNG.
 add_executable(plot_metrics plot_metrics.cc)
-target_link_libraries(plot_metrics PRIVATE opencv_imgproc opencv_imgcodecs flatslide_warnings)
+target_link_libraries(plot_metrics PRIVATE flatslide_cli opencv_imgproc opencv_imgcodecs flatslide_warnings)
 flatslide_help_test(plot_metrics)
 
 # evaluate: a trained agent (checkpoint) or the expert on the suites.
 if(TARGET flatslide_algo)
   add_executable(evaluate evaluate.cc)
-  target_link_libraries(evaluate PRIVATE flatslide_trainer flatslide_algo flatslide_config
+  target_link_libraries(evaluate PRIVATE flatslide_cli flatslide_trainer flatslide_algo flatslide_config
     flatslide_warnings)
   flatslide_help_test(evaluate)
+  flatslide_bad_flag_test(evaluate --episodes abc)
 endif()
 
 # monitor: the distributed run's progress line (status and eval topics).
 if(TARGET flatslide_cluster)
   add_executable(monitor monitor.cc)
-  target_link_libraries(monitor PRIVATE flatslide_cluster flatslide_warnings)
+  target_link_libraries(monitor PRIVATE flatslide_cli flatslide_cluster flatslide_warnings)
   flatslide_help_test(monitor)
+  flatslide_bad_flag_test(monitor --timeout abc)
+  flatslide_bad_flag_test(monitor --domain 300)
 endif()
 
 # q_probe: a learned agent's proposals and Q values, against the expert's action.
 if(TARGET flatslide_expert AND TARGET flatslide_trainer)
   add_executable(q_probe q_probe.cc)
-  target_link_libraries(q_probe PRIVATE flatslide_trainer flatslide_expert flatslide_algo
+  target_link_libraries(q_probe PRIVATE flatslide_cli flatslide_trainer flatslide_expert flatslide_algo
     flatslide_config flatslide_warnings)
   flatslide_help_test(q_probe)
 endif()
@@ -59,13 +65,14 @@ endif()
 if(TARGET flatslide_cluster)
   find_package(Threads REQUIRED)
   add_executable(record_demos record_demos.cc)
-  target_link_libraries(record_demos PRIVATE flatslide_cluster Threads::Threads flatslide_warnings)
+  target_link_libraries(record_demos PRIVATE flatslide_cli flatslide_cluster Threads::Threads flatslide_warnings)
   flatslide_help_test(record_demos)
+  flatslide_bad_flag_test(record_demos --threads 0)
 endif()
 # fall_anatomy: how a trained agent's episodes end, and where its target slides aimed.
 if(TARGET flatslide_algo)
   add_executable(fall_anatomy fall_anatomy.cc)
-  target_link_libraries(fall_anatomy PRIVATE flatslide_trainer flatslide_algo flatslide_config
+  target_link_libraries(fall_anatomy PRIVATE flatslide_cli flatslide_trainer flatslide_algo flatslide_config
     flatslide_warnings)
   flatslide_help_test(fall_anatomy)
 endif()
@@ -73,7 +80,7 @@ endif()
 # guard_probe: each target of a suite slid d_max straight at each graspable edge.
 if(TARGET flatslide_env)
   add_executable(guard_probe guard_probe.cc)
-  target_link_libraries(guard_probe PRIVATE flatslide_env flatslide_scenegen flatslide_config
+  target_link_libraries(guard_probe PRIVATE flatslide_cli flatslide_env flatslide_scenegen flatslide_config
     flatslide_warnings)
   flatslide_help_test(guard_probe)
 endif()

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <exception>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,7 +13,7 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/train_settings.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -22,7 +21,7 @@ namespace {
 struct Args {
   std::string config;
   std::string checkpoint;  // <run>/checkpoint; "" = the scripted expert
-  std::string suites = "r3,r6,r9,c3,c6,c9";
+  std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};
   int episodes = 0;        // per suite, 0 = all
   bool layer_norm = PerObjectTd3Config{}.actor.layer_norm;  // the default agent's
   std::string algo = "ours";
@@ -31,54 +30,25 @@ struct Args {
   int max_objects = BaselineConfig{}.max_objects;
 };
 
-void print_help() {
-  std::puts(
-      "usage: evaluate [--checkpoint RUN/checkpoint] [--layer-norm 0|1] [--suites r3,c3,...]\n"
-      "                [--algo NAME] [--max-objects N] [--train-config RUN/train.yaml]\n"
-      "                [--episodes N] [--config FILE] [--help]\n"
-      "\n"
-      "Greedy episodes of a trained agent (the agent/ folder of a trainer checkpoint;\n"
-      "--layer-norm, --algo (ours|pdqn|mpdqn|qtd3|arbitrary_td3) and --max-objects as\n"
-      "it was trained (defaults: the default agent's, --layer-norm 1), or all of them\n"
-      "from --train-config, or, when none of these is given, from RUN/train.yaml\n"
-      "when the run wrote one) on the suite files deploy/suites/<name>.yaml,\n"
-      "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
-      "a last JSON line with success_<suite> (percent) and actions_<suite>.");
-}
+constexpr const char* kDescription =
+    "Greedy episodes of a trained agent (the agent/ folder of a trainer checkpoint;\n"
+    "--layer-norm, --algo (ours|pdqn|mpdqn|qtd3|arbitrary_td3) and --max-objects as\n"
+    "it was trained (defaults: the default agent's, --layer-norm 1), or all of them\n"
+    "from --train-config, or, when none of these is given, from RUN/train.yaml\n"
+    "when the run wrote one) on the suite files deploy/suites/<name>.yaml,\n"
+    "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
+    "a last JSON line with success_<suite> (percent) and actions_<suite>.";
 
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-bool parse(int argc, char** argv, Args& a, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") return help = true;
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "evaluate: %s needs a value (see --help)\n", k.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (k == "--config") a.config = v;
-    else if (k == "--checkpoint") a.checkpoint = v;
-    else if (k == "--suites") a.suites = v;
-    else if (k == "--episodes") a.episodes = std::stoi(v);
-    else if (k == "--layer-norm") a.layer_norm = v == "1";
-    else if (k == "--algo") a.algo = v;
-    else if (k == "--max-objects") a.max_objects = std::stoi(v);
-    else if (k == "--train-config") a.train_config = v;
-    else {
-      std::fprintf(stderr, "evaluate: unknown option %s (see --help)\n", k.c_str());
-      return false;
-    }
-    if (k == "--layer-norm" || k == "--algo" || k == "--max-objects") a.agent_flags = true;
-  }
-  return true;
+void declare(cli::Parser& p, Args& a) {
+  p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the agent; none: the scripted expert");
+  p.option("--layer-norm", a.layer_norm, "0|1", "the agent's networks have layer norm");
+  p.option("--suites", a.suites, "r3,c3,...", "suite names (deploy/suites/<name>.yaml)");
+  p.option("--algo", a.algo, "NAME", "the agent's algorithm")
+      .one_of(cli::split_list(kAlgorithmNames));
+  p.option("--max-objects", a.max_objects, "N", "the baselines' object slots");
+  p.option("--train-config", a.train_config, "RUN/train.yaml", "the agent's settings");
+  p.option("--episodes", a.episodes, "N", "episodes per suite, 0 = all");
+  p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
 }
 
 int run(const Args& a) {
@@ -96,9 +66,7 @@ int run(const Args& a) {
     ac = s.agent_config();
     oc = s.observation;
   }
-  const auto algo = parse_algorithm(a.algo);
-  if (!algo) throw std::invalid_argument("--algo " + a.algo + ": expected one of " +
-                                         kAlgorithmNames);
+  const auto algo = parse_algorithm(a.algo);  // --algo's choices are the names it knows
   if (path.empty()) {
     ac.algorithm = *algo;
     ac.td3.actor.layer_norm = ac.td3.critic.layer_norm = a.layer_norm;
@@ -113,7 +81,7 @@ int run(const Args& a) {
   const std::string name = agent ? std::string(algorithm_name(ac.algorithm)) : "expert";
   SlideEnv env({app.sim, app.task, app.reward});
   std::string json = "{\"policy\": \"" + name + "\"";
-  for (const std::string& name : split(a.suites)) {
+  for (const std::string& name : a.suites) {
     const Suite suite = load_suite_file(repository_root() + "/deploy/suites/" + name + ".yaml");
     std::vector<Scene> scenes = suite.scenes;
     if (a.episodes > 0 && static_cast<size_t>(a.episodes) < scenes.size()) {
@@ -140,6 +108,12 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Args>("evaluate", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Args a;
+  cli::Parser p("evaluate", kDescription);
+  declare(p, a);
+  return cli::run_main(p, argc, argv, [&] {
+    a.agent_flags = p.given("--layer-norm") || p.given("--algo") || p.given("--max-objects");
+    return run(a);
+  });
 }

@@ -14,7 +14,7 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/train_settings.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -26,44 +26,21 @@ struct Args {
   std::string config;
 };
 
-void print_help() {
-  std::puts(
-      "usage: fall_anatomy --checkpoint RUN/checkpoint [--suite r6] [--episodes 100]\n"
-      "                    [--config FILE] [--help]\n"
-      "\n"
-      "Greedy episodes of a trained agent (settings from RUN/train.yaml) on suite\n"
-      "deploy/suites/<suite>.yaml. Counts how episodes ended (a fall: what was slid,\n"
-      "whether it fell itself, what else fell, how many targets were graspable\n"
-      "before), and for every slide of a not-yet-graspable target that made it\n"
-      "graspable or dropped it, the aimed margin: the smallest distance (m) of its\n"
-      "centroid to a table edge had it moved exactly d along theta (negative: past\n"
-      "the edge). Prints the counts and the aimed margins' 10 / 50 / 90th\n"
-      "percentiles per outcome (mm).");
-}
+constexpr const char* kDescription =
+    "Greedy episodes of a trained agent (settings from RUN/train.yaml) on suite\n"
+    "deploy/suites/<suite>.yaml. Counts how episodes ended (a fall: what was slid,\n"
+    "whether it fell itself, what else fell, how many targets were graspable\n"
+    "before), and for every slide of a not-yet-graspable target that made it\n"
+    "graspable or dropped it, the aimed margin: the smallest distance (m) of its\n"
+    "centroid to a table edge had it moved exactly d along theta (negative: past\n"
+    "the edge). Prints the counts and the aimed margins' 10 / 50 / 90th\n"
+    "percentiles per outcome (mm).";
 
-bool parse(int argc, char** argv, Args& a, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") return help = true;
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "fall_anatomy: %s needs a value (see --help)\n", k.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (k == "--checkpoint") a.checkpoint = v;
-    else if (k == "--suite") a.suite = v;
-    else if (k == "--episodes") a.episodes = std::stoi(v);
-    else if (k == "--config") a.config = v;
-    else {
-      std::fprintf(stderr, "fall_anatomy: unknown option %s (see --help)\n", k.c_str());
-      return false;
-    }
-  }
-  if (a.checkpoint.empty()) {
-    std::fprintf(stderr, "fall_anatomy: --checkpoint is required (see --help)\n");
-    return false;
-  }
-  return true;
+void declare(cli::Parser& p, Args& a) {
+  p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the agent").required();
+  p.option("--suite", a.suite, "NAME", "the suite (deploy/suites/<name>.yaml)");
+  p.option("--episodes", a.episodes, "N", "episodes, the suite's first scenes");
+  p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
 }
 
 // m, centroid p moved by d along angle: its least distance inside the table.
@@ -150,6 +127,9 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Args>("fall_anatomy", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Args a;
+  cli::Parser p("fall_anatomy", kDescription);
+  declare(p, a);
+  return cli::run_main(p, argc, argv, [&] { return run(a); });
 }

@@ -4,58 +4,41 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "flatslide/app_config.h"
 #include "flatslide/env.h"
 #include "flatslide/scene_file.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
 
 struct Args {
   std::string suite = "r3";
-  double edge_margin = -1;  // m, -1: the config's
-  int guard = -1;           // 0 / 1, -1: the config's
+  double edge_margin = -1;   // m, negative: the config's
+  std::optional<bool> guard;  // unset: the config's
   std::string config;
 };
 
-void print_help() {
-  std::puts(
-      "usage: guard_probe [--suite r3] [--edge-margin M] [--guard 0|1] [--config FILE]\n"
-      "                   [--help]\n"
-      "\n"
-      "From the start state of every scene of deploy/suites/<suite>.yaml, slides\n"
-      "each target d_max straight at each graspable edge (one slide per target and\n"
-      "edge, from the start each time) with the table guard as configured or as\n"
-      "--guard / --edge-margin (m) say. Counts the outcomes of the slid target\n"
-      "(graspable; fell; another object fell; on the table but the centroid short\n"
-      "of task.com_margin; otherwise not graspable: the slide did not reach the\n"
-      "edge or a neighbour stopped it) and the object's mean lag behind the pad's\n"
-      "path end along the slide (mm), over the slides where nothing fell.");
-}
+constexpr const char* kDescription =
+    "From the start state of every scene of deploy/suites/<suite>.yaml, slides\n"
+    "each target d_max straight at each graspable edge (one slide per target and\n"
+    "edge, from the start each time) with the table guard as configured or as\n"
+    "--guard / --edge-margin (m) say. Counts the outcomes of the slid target\n"
+    "(graspable; fell; another object fell; on the table but the centroid short\n"
+    "of task.com_margin; otherwise not graspable: the slide did not reach the\n"
+    "edge or a neighbour stopped it) and the object's mean lag behind the pad's\n"
+    "path end along the slide (mm), over the slides where nothing fell.";
 
-bool parse(int argc, char** argv, Args& a, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") return help = true;
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "guard_probe: %s needs a value (see --help)\n", k.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (k == "--suite") a.suite = v;
-    else if (k == "--edge-margin") a.edge_margin = std::stod(v);
-    else if (k == "--guard") a.guard = std::stoi(v);
-    else if (k == "--config") a.config = v;
-    else {
-      std::fprintf(stderr, "guard_probe: unknown option %s (see --help)\n", k.c_str());
-      return false;
-    }
-  }
-  return true;
+void declare(cli::Parser& p, Args& a) {
+  p.option("--suite", a.suite, "NAME", "the suite (deploy/suites/<name>.yaml)");
+  p.option("--edge-margin", a.edge_margin, "M",
+           "the guard's edge margin (m), negative: the config's");
+  p.option("--guard", a.guard, "0|1", "the table guard off or on").shows_default("the config's");
+  p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
 }
 
 std::string outcome(const StepResult& r, size_t k) {
@@ -71,7 +54,7 @@ int run(const Args& a) {
   AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
   PrimitiveConfig& p = app.sim.primitive;
   if (a.edge_margin >= 0) p.edge_margin = a.edge_margin;
-  if (a.guard >= 0) p.keep_on_table = a.guard != 0;
+  if (a.guard) p.keep_on_table = *a.guard;
   SlideEnv env({app.sim, app.task, app.reward});
   const Suite suite = load_suite_file(repository_root() + "/deploy/suites/" + a.suite + ".yaml");
   std::map<std::string, int> counts;
@@ -109,6 +92,9 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Args>("guard_probe", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Args a;
+  cli::Parser p("guard_probe", kDescription);
+  declare(p, a);
+  return cli::run_main(p, argc, argv, [&] { return run(a); });
 }

@@ -7,7 +7,6 @@
 // and checked: identical scenes, valid layouts, challenging where claimed.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <filesystem>
@@ -17,7 +16,7 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/scenegen.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -47,44 +46,22 @@ struct Options {
   std::string only;  // one suite name, or "" for all
 };
 
-void print_help() {
-  std::puts(
-      "usage: make_suites [--out-dir DIR] [--count N] [--only NAME] [--help]\n"
-      "\n"
-      "Generates the evaluation suites as suite files DIR/<name>.yaml (version 1):\n"
-      "  r3 r6 r9  random scenes, 3/6/9 objects, 1/2/3 targets\n"
-      "  c3 c6 c9  challenging scenes (every target's straight slide toward each\n"
-      "            graspable edge starts blocked by a non-target), same counts\n"
-      "  n9        random scenes, 9 objects, 3 targets, novel shapes (hexagon,\n"
-      "            trapezoid) mixed with the training shapes\n"
-      "Default table, workspace and generator config; fixed seeds; scene i uses\n"
-      "derive_seed(suite seed, i). Each file is read back and checked.\n"
-      "\n"
-      "  --out-dir DIR  output folder (default deploy/suites, created if missing)\n"
-      "  --count N      scenes per suite (default 100)\n"
-      "  --only NAME    generate only this suite");
-}
+constexpr const char* kDescription =
+    "Generates the evaluation suites as suite files DIR/<name>.yaml (version 1):\n"
+    "  r3 r6 r9  random scenes, 3/6/9 objects, 1/2/3 targets\n"
+    "  c3 c6 c9  challenging scenes (every target's straight slide toward each\n"
+    "            graspable edge starts blocked by a non-target), same counts\n"
+    "  n9        random scenes, 9 objects, 3 targets, novel shapes (hexagon,\n"
+    "            trapezoid) mixed with the training shapes\n"
+    "Default table, workspace and generator config; fixed seeds; scene i uses\n"
+    "derive_seed(suite seed, i). Each file is read back and checked.";
 
-// Returns false (after printing why) on a bad command line.
-bool parse(int argc, char** argv, Options& o, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--help" || a == "-h") {
-      help = true;
-    } else if (a == "--out-dir" && has_value) {
-      o.out_dir = argv[++i];
-    } else if (a == "--count" && has_value) {
-      o.count = std::atoi(argv[++i]);
-      if (o.count <= 0) return std::fprintf(stderr, "make_suites: --count must be > 0\n"), false;
-    } else if (a == "--only" && has_value) {
-      o.only = argv[++i];
-    } else {
-      std::fprintf(stderr, "make_suites: unknown or incomplete argument '%s' (see --help)\n", a.c_str());
-      return false;
-    }
-  }
-  return true;
+void declare(cli::Parser& p, Options& o) {
+  std::vector<std::string> names;
+  for (const SuiteRecipe& r : kRecipes) names.push_back(r.name);
+  p.option("--out-dir", o.out_dir, "DIR", "output folder, created if missing");
+  p.option("--count", o.count, "N", "scenes per suite").min(1);
+  p.option("--only", o.only, "NAME", "generate only this suite").one_of(names);
 }
 
 SceneGenConfig config_for(const SuiteRecipe& r) {
@@ -156,7 +133,6 @@ std::string verify(const std::string& path, const Suite& written, const SuiteRec
 
 int run(const Options& o) {
   std::filesystem::create_directories(o.out_dir);
-  int made = 0;
   for (const SuiteRecipe& r : kRecipes) {
     if (!o.only.empty() && o.only != r.name) continue;
     const auto t0 = std::chrono::steady_clock::now();
@@ -172,11 +148,6 @@ int run(const Options& o) {
     }
     std::printf("%s: %zu scenes, generated in %.1f ms, written and verified\n", path.c_str(),
                 suite.scenes.size(), ms);
-    ++made;
-  }
-  if (made == 0) {
-    std::fprintf(stderr, "make_suites: no suite named '%s' (see --help)\n", o.only.c_str());
-    return 2;
   }
   return 0;
 }
@@ -185,6 +156,9 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Options>("make_suites", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("make_suites", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return run(o); });
 }

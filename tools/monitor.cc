@@ -6,6 +6,7 @@
 #include <string>
 #include <thread>
 
+#include "flatslide/cli.h"
 #include "flatslide/cluster_config.h"
 #include "flatslide/process.h"
 
@@ -165,38 +166,21 @@ class Monitor {
   double last_inserts_ = 0, last_inserts_t_ = 0;
 };
 
-void help() {
-  std::printf(
-      "usage: monitor [options] [--log-lines] [--timeout S] [--until-updates N]\n"
-      "               [--until-weights V --actors N]\n\n"
-      "Prints the distributed run's progress line (episodes, updates/s, weights\n"
-      "version, curriculum mu, recent success by object count, transitions/s,\n"
-      "replay fill, latest evaluation, which processes are alive) from the status\n"
-      "and eval topics. --log-lines: one line per period instead of a refreshed\n"
-      "line. --until-updates / --until-weights: exit 0 once the learner reports N\n"
-      "updates / N actors act on weights >= V; --timeout: exit 1 after S seconds.\n\n%s\n",
-      process_args_help().c_str());
-}
+constexpr const char* kDescription =
+    "Prints the distributed run's progress line (episodes, updates/s, weights\n"
+    "version, curriculum mu, recent success by object count, transitions/s,\n"
+    "replay fill, latest evaluation, which processes are alive) from the status\n"
+    "and eval topics. Stops cleanly on SIGINT/SIGTERM.";
 
-// Splits the monitor's own options from the processes' common ones.
-bool parse(int argc, char** argv, Options& o) {
-  std::vector<char*> rest = {argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    auto next = [&](double& v) {
-      if (i + 1 >= argc) return false;
-      v = std::stod(argv[++i]);
-      return true;
-    };
-    double v = 0;
-    if (k == "--log-lines") o.line = false;
-    else if (k == "--timeout") { if (!next(o.timeout)) return false; }
-    else if (k == "--until-updates") { if (!next(v)) return false; o.until_updates = int64_t(v); }
-    else if (k == "--until-weights") { if (!next(v)) return false; o.until_weights = int64_t(v); }
-    else if (k == "--actors") { if (!next(v)) return false; o.actors = int(v); }
-    else rest.push_back(argv[i]);
-  }
-  return parse_process_args("monitor", int(rest.size()), rest.data(), o.process);
+void declare(cli::Parser& p, Options& o) {
+  p.flag("--log-lines", o.line, "one line per period instead of a refreshed line", false);
+  p.option("--timeout", o.timeout, "S", "exit 1 after S seconds, 0: never");
+  p.option("--until-updates", o.until_updates, "N",
+           "exit 0 once the learner reports N updates, 0: never");
+  p.option("--until-weights", o.until_weights, "V",
+           "exit 0 once --actors actors act on weights >= V, 0: never");
+  p.option("--actors", o.actors, "N", "how many actors --until-weights waits for (at least 1)");
+  add_process_flags(p, o.process);
 }
 
 }  // namespace
@@ -205,23 +189,12 @@ bool parse(int argc, char** argv, Options& o) {
 int main(int argc, char** argv) {
   using namespace flatslide;
   Options o;
-  try {
-    if (!parse(argc, argv, o)) return 2;
-  } catch (const std::exception&) {
-    std::fprintf(stderr, "monitor: a numeric option got a non-number (see --help)\n");
-    return 2;
-  }
-  if (o.process.help) {
-    help();
-    return 0;
-  }
-  try {
+  cli::Parser p("monitor", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] {
     install_stop_handlers();
     const ClusterSettings s = load_process_settings(o.process);
     Monitor m(s, o);
     return m.run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "monitor: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "flatslide/cli.h"
+
 namespace flatslide {
 namespace {
 
@@ -143,40 +145,33 @@ void draw(const Series& s, const std::string& title, const std::string& out) {
   if (!cv::imwrite(out, img)) throw std::runtime_error("cannot write " + out);
 }
 
+struct Options {
+  std::string in, out = "learning_curve.png", title = "learning curve";
+};
+
+constexpr const char* kDescription =
+    "Draws training success (rolling mean of 100 episodes), greedy\n"
+    "evaluation success (one curve per suite) and, when the run had a\n"
+    "curriculum, its mean object count mu against environment steps.\n"
+    "Reads the in-process trainer's and the distributed learner's metrics.";
+
+void declare(cli::Parser& p, Options& o) {
+  p.positional("METRICS.jsonl", o.in, "the run's metrics").required();
+  p.option("--out", o.out, "FILE.png", "the picture");
+  p.option("--title", o.title, "TEXT", "its title");
+}
+
 }  // namespace
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  std::string in, out = "learning_curve.png", title = "learning curve";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::puts("usage: plot_metrics METRICS.jsonl [--out FILE.png] [--title TEXT]\n"
-                "Draws training success (rolling mean of 100 episodes), greedy\n"
-                "evaluation success (one curve per suite) and, when the run had a\n"
-                "curriculum, its mean object count mu against environment steps.\n"
-                "Reads the in-process trainer's and the distributed learner's metrics.");
-      return 0;
-    }
-    if ((a == "--out" || a == "--title") && i + 1 < argc) {
-      (a == "--out" ? out : title) = argv[++i];
-    } else if (in.empty() && a[0] != '-') {
-      in = a;
-    } else {
-      std::fprintf(stderr, "plot_metrics: unexpected argument %s (see --help)\n", a.c_str());
-      return 2;
-    }
-  }
-  if (in.empty()) {
-    std::fprintf(stderr, "plot_metrics: no metrics file given (see --help)\n");
-    return 2;
-  }
-  try {
-    flatslide::draw(flatslide::read_series(in), title, out);
-    std::printf("%s\n", out.c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "plot_metrics: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("plot_metrics", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] {
+    draw(read_series(o.in), o.title, o.out);
+    std::printf("%s\n", o.out.c_str());
+    return 0;
+  });
 }

@@ -17,7 +17,7 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/train_settings.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -31,47 +31,21 @@ struct Options {
   std::string train_config;  // agent settings ("" = default agent)
 };
 
-void print_help() {
-  std::puts(
-      "usage: q_probe --checkpoint RUN/checkpoint [--suite FILE] [--first I] [--count N]\n"
-      "               [--config FILE] [--train-config FILE] [--help]\n"
-      "\n"
-      "For scenes I .. I+N-1 of the suite (default deploy/suites/r3.yaml, 0, 8), at\n"
-      "the start state: each object's proposal (d m, theta rad, table frame) and Q1\n"
-      "of it (nan: not slidable), T marking targets; the object the greedy agent\n"
-      "slides; and the scripted expert's first action with Q1 of it. The agent is\n"
-      "the paper's method (agent.algorithm ours) with the settings of\n"
-      "--train-config, else of RUN/train.yaml, else the defaults.");
-}
+constexpr const char* kDescription =
+    "For scenes I .. I+N-1 of the suite, at the start state: each object's proposal\n"
+    "(d m, theta rad, table frame) and Q1 of it (nan: not slidable), T marking\n"
+    "targets; the object the greedy agent slides; and the scripted expert's first\n"
+    "action with Q1 of it. The agent is the paper's method (agent.algorithm ours)\n"
+    "with the settings of --train-config, else of RUN/train.yaml, else the defaults.";
 
-bool parse(int argc, char** argv, Options& o, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      help = true;
-      return true;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "q_probe: %s needs a value (see --help)\n", a.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (a == "--checkpoint") o.checkpoint = v;
-    else if (a == "--suite") o.suite = v;
-    else if (a == "--first") o.first = std::stoi(v);
-    else if (a == "--count") o.count = std::stoi(v);
-    else if (a == "--config") o.config = v;
-    else if (a == "--train-config") o.train_config = v;
-    else {
-      std::fprintf(stderr, "q_probe: unknown option %s (see --help)\n", a.c_str());
-      return false;
-    }
-  }
-  if (o.checkpoint.empty()) {
-    std::fprintf(stderr, "q_probe: --checkpoint is required (see --help)\n");
-    return false;
-  }
-  return true;
+void declare(cli::Parser& p, Options& o) {
+  p.option("--checkpoint", o.checkpoint, "RUN/checkpoint", "the agent").required();
+  p.option("--suite", o.suite, "FILE", "the suite file");
+  p.option("--first", o.first, "I", "first scene index");
+  p.option("--count", o.count, "N", "scenes");
+  p.option("--config", o.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+  p.option("--train-config", o.train_config, "FILE", "the agent's settings")
+      .shows_default("RUN/train.yaml, else the defaults");
 }
 
 // Q1 of one slide of object k in the state whose columns are xs.
@@ -136,6 +110,9 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Options>("q_probe", argc, argv, flatslide::parse,
-                                                 flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("q_probe", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return run(o); });
 }

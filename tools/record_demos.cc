@@ -10,7 +10,7 @@
 #include "flatslide/cluster_config.h"
 #include "flatslide/demonstrations.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -22,50 +22,25 @@ struct Args {
   bool if_missing = false;
 };
 
-void print_help() {
-  std::puts(
-      "usage: record_demos [--config FILE] [--train-config FILE] [--cluster-config FILE]\n"
-      "                    [--out FILE] [--threads N] [--if-missing] [--help]\n"
-      "\n"
-      "Records the scripted expert's demonstrations that the replay service puts\n"
-      "into B_d at a fresh start (cluster replay.demo_episodes of them, the same\n"
-      "scenes, seeds and order as the replay's own recording) on N threads (default\n"
-      "2), and writes them to --out (default: the cluster config's replay.demo_file)\n"
-      "and FILE.txt. --if-missing: do nothing when FILE already matches the\n"
-      "settings (deploy/run_local.sh calls it so before a fresh run). The result does\n"
-      "not depend on N. Progress on stderr; exit 0 when the file is written or\n"
-      "already matches.");
-}
+constexpr const char* kDescription =
+    "Records the scripted expert's demonstrations that the replay service puts\n"
+    "into B_d at a fresh start (cluster replay.demo_episodes of them, the same\n"
+    "scenes, seeds and order as the replay's own recording) on N threads, and\n"
+    "writes them to --out and FILE.txt. --if-missing: do nothing when FILE already\n"
+    "matches the settings (deploy/run_local.sh calls it so before a fresh run).\n"
+    "The result does not depend on N. Progress on stderr; exit 0 when the file is\n"
+    "written or already matches.";
 
-bool parse(int argc, char** argv, Args& a, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") return help = true;
-    if (k == "--if-missing") {
-      a.if_missing = true;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "record_demos: %s needs a value (see --help)\n", k.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (k == "--config") a.config = v;
-    else if (k == "--train-config") a.train_config = v;
-    else if (k == "--cluster-config") a.cluster_config = v;
-    else if (k == "--out") a.out = v;
-    else if (k == "--threads") {
-      a.threads = std::atoi(v.c_str());
-      if (a.threads < 1 || a.threads > 64) {
-        std::fprintf(stderr, "record_demos: --threads must be 1..64, not '%s'\n", v.c_str());
-        return false;
-      }
-    } else {
-      std::fprintf(stderr, "record_demos: unknown option '%s' (see --help)\n", k.c_str());
-      return false;
-    }
-  }
-  return true;
+void declare(cli::Parser& p, Args& a) {
+  p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+  p.option("--train-config", a.train_config, "FILE", "networks, replay, observation, curriculum")
+      .shows_default("deploy/config/train.yaml");
+  p.option("--cluster-config", a.cluster_config, "FILE", "processes and transport")
+      .shows_default("deploy/config/cluster.yaml");
+  p.option("--out", a.out, "FILE", "the demonstration file")
+      .shows_default("the cluster config's replay.demo_file");
+  p.option("--threads", a.threads, "N", "recording threads").range(1, 64);
+  p.flag("--if-missing", a.if_missing, "do nothing when FILE already matches the settings");
 }
 
 int run(const Args& a) {
@@ -127,6 +102,9 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Args>("record_demos", argc, argv, flatslide::parse,
-                                              flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Args a;
+  cli::Parser p("record_demos", kDescription);
+  declare(p, a);
+  return cli::run_main(p, argc, argv, [&] { return run(a); });
 }

@@ -1,7 +1,6 @@
 // render_scene: draws a scene file, or one scene of a suite file, top-down
 // to a PNG (flatslide_render). See --help.
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
@@ -12,7 +11,7 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/scenegen.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -31,65 +30,33 @@ struct Options {
   std::vector<int> fallen;
 };
 
-void print_help() {
-  std::puts(
-      "usage: render_scene (SCENE.yaml | --suite SUITE.yaml [--index I]) [--out FILE.png]\n"
-      "                    [--scale PX_PER_M] [--title TEXT] [--path X0,Y0,X1,Y1]...\n"
-      "                    [--fallen I]... [--corridors] [--no-robot] [--no-camera] [--help]\n"
-      "\n"
-      "Draws the scene from above: table (graspable edges green), camera region\n"
-      "(dashed), robot base and reach arc, targets purple, obstacles blue-grey,\n"
-      "object indices, pusher paths as orange arrows.\n"
-      "\n"
-      "  SCENE.yaml       a scene file (format: flatslide/scene_file.h)\n"
-      "  --suite FILE     a suite file; --index I picks scene I (default 0)\n"
-      "  --out FILE.png   output image (default scene.png)\n"
-      "  --scale S        pixels per metre (default 1200)\n"
-      "  --title TEXT     title line (default: file, index, counts, challenging or not)\n"
-      "  --path X0,Y0,X1,Y1  a pusher path in metres, table frame; repeatable\n"
-      "  --fallen I       draw object I as fallen (faded, crossed); repeatable\n"
-      "  --corridors      outline each target's slide corridors to the graspable edges\n"
-      "  --no-robot       leave out the robot base and reach\n"
-      "  --no-camera      leave out the camera region");
+constexpr const char* kDescription =
+    "Draws the scene from above: table (graspable edges green), camera region\n"
+    "(dashed), robot base and reach arc, targets purple, obstacles blue-grey,\n"
+    "object indices, pusher paths as orange arrows. The scene: SCENE.yaml, or\n"
+    "scene --index of --suite (exactly one of them).";
+
+// "X0,Y0,X1,Y1" in metres, table frame.
+PusherPath parse_path(const std::string& text) {
+  const std::vector<double> v = cli::parse_list<double>(text);
+  if (v.size() != 4) throw cli::UsageError("'" + text + "' is not four numbers X0,Y0,X1,Y1");
+  return {{v[0], v[1]}, {v[2], v[3]}};
 }
 
-bool parse_path(const char* s, PusherPath& p) {
-  return std::sscanf(s, "%lf,%lf,%lf,%lf", &p.start.x, &p.start.y, &p.end.x, &p.end.y) == 4;
-}
-
-// Returns false (after printing why) on a bad command line.
-bool parse(int argc, char** argv, Options& o, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
-    PusherPath path;
-    if (a == "--help" || a == "-h") { help = true; continue; }
-    if (a == "--no-robot") { o.robot = false; continue; }
-    if (a == "--no-camera") { o.camera = false; continue; }
-    if (a == "--corridors") { o.corridors = true; continue; }
-    if (a.rfind("--", 0) != 0 && o.scene_path.empty()) { o.scene_path = a; continue; }
-    if (value == nullptr) {
-      std::fprintf(stderr, "render_scene: unknown or incomplete argument '%s' (see --help)\n", a.c_str());
-      return false;
-    }
-    ++i;
-    if (a == "--suite") o.suite_path = value;
-    else if (a == "--index") o.index = std::atoi(value);
-    else if (a == "--out") o.out = value;
-    else if (a == "--scale") o.px_per_m = std::atof(value);
-    else if (a == "--title") o.title = value;
-    else if (a == "--fallen") o.fallen.push_back(std::atoi(value));
-    else if (a == "--path" && parse_path(value, path)) o.paths.push_back(path);
-    else {
-      std::fprintf(stderr, "render_scene: bad argument '%s %s' (see --help)\n", a.c_str(), value);
-      return false;
-    }
-  }
-  if (!help && o.scene_path.empty() == o.suite_path.empty()) {
-    std::fprintf(stderr, "render_scene: give exactly one of SCENE.yaml or --suite FILE\n");
-    return false;
-  }
-  return true;
+void declare(cli::Parser& p, Options& o) {
+  p.positional("SCENE.yaml", o.scene_path, "a scene file (format: flatslide/scene_file.h)");
+  p.option("--suite", o.suite_path, "FILE", "a suite file");
+  p.option("--index", o.index, "I", "the scene of the suite");
+  p.option("--out", o.out, "FILE.png", "output image");
+  p.option("--scale", o.px_per_m, "PX_PER_M", "pixels per metre");
+  p.option("--title", o.title, "TEXT", "title line")
+      .shows_default("file, index, counts, challenging or not");
+  p.action("--path", "X0,Y0,X1,Y1", "a pusher path in metres, table frame; repeatable",
+           [&o](const std::string& v) { o.paths.push_back(parse_path(v)); });
+  p.option("--fallen", o.fallen, "I", "draw object I as fallen (faded, crossed); repeatable");
+  p.flag("--corridors", o.corridors, "outline each target's slide corridors to the graspable edges");
+  p.flag("--no-robot", o.robot, "leave out the robot base and reach", false);
+  p.flag("--no-camera", o.camera, "leave out the camera region", false);
 }
 
 // Loads the scene and fills an automatic title. Throws on a bad file/index.
@@ -115,6 +82,9 @@ Scene load(const Options& o, std::string& title) {
 }
 
 int run(const Options& o) {
+  if (o.scene_path.empty() == o.suite_path.empty()) {
+    throw cli::UsageError("give exactly one of SCENE.yaml or --suite FILE");
+  }
   std::string auto_title;
   const Scene scene = load(o, auto_title);
   RenderOptions r;
@@ -141,6 +111,9 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Options>("render_scene", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("render_scene", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return run(o); });
 }

@@ -23,7 +23,7 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/train_settings.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
@@ -40,57 +40,31 @@ struct Options {
   std::string out = "out/episode";
 };
 
-void print_help() {
-  std::puts(
-      "usage: run_episode [--config FILE] (--scene FILE | --suite FILE [--index I])\n"
-      "                   [--policy expert|random] [--checkpoint RUN/checkpoint\n"
-      "                   [--train-config FILE]] [--seed S] [--out DIR] [--help]\n"
-      "\n"
-      "Runs one episode and writes to DIR (default out/episode):\n"
-      "  step_00.png ...   the scene before the first and after every action, the\n"
-      "                    action's pusher path drawn as an arrow\n"
-      "  episode.png       the final scene with every path of the episode\n"
-      "  masks/            global masks I_o, I_t, I_x, I_g and the egocentric masks\n"
-      "                    of the first target, at the start\n"
-      "  episode.txt       one line per action\n"
-      "--checkpoint: the greedy agent of a checkpoint (RUN/checkpoint/agent, as\n"
-      "evaluate) instead of --policy, with the settings of --train-config, else of\n"
-      "RUN/train.yaml, else the defaults. Default scene: deploy/suites/c6.yaml, index 0.\n"
-      "Default config: deploy/config/default.yaml. Exit 0 on success, 3 on failure.");
-}
+constexpr const char* kDescription =
+    "Runs one episode and writes to DIR:\n"
+    "  step_00.png ...   the scene before the first and after every action, the\n"
+    "                    action's pusher path drawn as an arrow\n"
+    "  episode.png       the final scene with every path of the episode\n"
+    "  masks/            global masks I_o, I_t, I_x, I_g and the egocentric masks\n"
+    "                    of the first target, at the start\n"
+    "  episode.txt       one line per action\n"
+    "--checkpoint: the greedy agent of a checkpoint (RUN/checkpoint/agent, as\n"
+    "evaluate) instead of --policy, with the settings of --train-config, else of\n"
+    "RUN/train.yaml, else the defaults. The scene: --scene, else scene --index of\n"
+    "--suite. Exit 0 on success, 3 on failure.";
 
-bool parse(int argc, char** argv, Options& o, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      help = true;
-      return true;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "run_episode: %s needs a value (see --help)\n", a.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (a == "--config") o.config = v;
-    else if (a == "--scene") o.scene_path = v;
-    else if (a == "--suite") o.suite_path = v;
-    else if (a == "--index") o.index = std::stoi(v);
-    else if (a == "--policy") o.policy = v;
-    else if (a == "--checkpoint") o.checkpoint = v;
-    else if (a == "--train-config") o.train_config = v;
-    else if (a == "--seed") o.seed = std::stoull(v);
-    else if (a == "--out") o.out = v;
-    else {
-      std::fprintf(stderr, "run_episode: unknown option %s (see --help)\n", a.c_str());
-      return false;
-    }
-  }
-  if (o.policy != "expert" && o.policy != "random") {
-    std::fprintf(stderr, "run_episode: --policy must be expert or random, got %s\n",
-                 o.policy.c_str());
-    return false;
-  }
-  return true;
+void declare(cli::Parser& p, Options& o) {
+  p.option("--config", o.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+  p.option("--scene", o.scene_path, "FILE", "a scene file");
+  p.option("--suite", o.suite_path, "FILE", "a suite file")
+      .shows_default("deploy/suites/c6.yaml");
+  p.option("--index", o.index, "I", "the scene of the suite");
+  p.option("--policy", o.policy, "NAME", "the policy without --checkpoint")
+      .one_of({"expert", "random"});
+  p.option("--checkpoint", o.checkpoint, "RUN/checkpoint", "a trained agent as the policy");
+  p.option("--train-config", o.train_config, "FILE", "the agent's settings");
+  p.option("--seed", o.seed, "S", "the episode's seed");
+  p.option("--out", o.out, "DIR", "where the pictures go");
 }
 
 Scene load_scene(const Options& o) {
@@ -205,6 +179,9 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Options>("run_episode", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("run_episode", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return run(o); });
 }

@@ -3,105 +3,103 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "flatslide/app_config.h"
 #include "flatslide/train_settings.h"
 
-#include "cli.h"
+#include "flatslide/cli.h"
 
 namespace flatslide {
 namespace {
 
-void print_help() {
-  std::puts(
-      "usage: train [--config FILE] [--train-config FILE] [flags...] [--resume] [--help]\n"
-      "\n"
-      "Trains the paper's method (weight-sharing policy, twin Q, TD3) or a baseline\n"
-      "(--algo ours|pdqn|mpdqn|qtd3|arbitrary_td3; agent.algorithm) in one process.\n"
-      "--config: the world (default deploy/config/default.yaml); --train-config: the\n"
-      "learner (default deploy/config/train.yaml). Flags override the file:\n"
-      "  --steps N --minutes M --objects N --targets T --out DIR --batch B --updates-per-step U\n"
-      "  --warmup N --eval-every N --eval-episodes N --demos N --eval-suite FILE\n"
-      "  --checkpoint-every N --n-step N --gamma G --actor-lr LR --critic-lr LR\n"
-      "  --layer-norm 0|1 --seed S --algo NAME --max-objects N --no-progress\n"
-      "Writes DIR/metrics.jsonl (episode, update, eval lines), DIR/config.yaml and\n"
-      "DIR/train.yaml (what was used) and DIR/checkpoint/. --resume continues from\n"
-      "DIR/checkpoint. DIR/best/agent: the weights of the best periodic evaluation\n"
-      "(scored on --eval-suite too). Prints the final evaluation as a JSON line:\n"
-      "the final weights' figures, then best_* those of the best weights.");
-}
+constexpr const char* kDescription =
+    "Trains the paper's method (weight-sharing policy, twin Q, TD3) or a baseline\n"
+    "(--algo ours|pdqn|mpdqn|qtd3|arbitrary_td3; agent.algorithm) in one process.\n"
+    "--config: the world (default deploy/config/default.yaml); --train-config: the\n"
+    "learner (default deploy/config/train.yaml). Flags override the file.\n"
+    "Writes DIR/metrics.jsonl (episode, update, eval lines), DIR/config.yaml and\n"
+    "DIR/train.yaml (what was used) and DIR/checkpoint/. --resume continues from\n"
+    "DIR/checkpoint. DIR/best/agent: the weights of the best periodic evaluation\n"
+    "(scored on --eval-suite too). Prints the final evaluation as a JSON line:\n"
+    "the final weights' figures, then best_* those of the best weights.";
+
+// Flags over the files' settings; unset: the file's value.
+struct Overrides {
+  std::optional<int64_t> steps, warmup, eval_every, checkpoint_every;
+  std::optional<double> minutes, updates_per_step, gamma, actor_lr, critic_lr;
+  std::optional<int> objects, targets, batch, eval_episodes, demos, n_step, max_objects;
+  std::optional<std::string> out, eval_suite, algo;
+  std::optional<bool> layer_norm;
+  std::optional<uint64_t> seed;
+};
 
 struct Args {
   std::string config, train_config;
-  std::vector<std::pair<std::string, std::string>> overrides;  // flag, value
+  Overrides set;
   bool resume = false, no_progress = false;
 };
 
-bool parse(int argc, char** argv, Args& a, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") return help = true;
-    if (k == "--resume" || k == "--no-progress") {
-      (k == "--resume" ? a.resume : a.no_progress) = true;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "train: %s needs a value (see --help)\n", k.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (k == "--config") a.config = v;
-    else if (k == "--train-config") a.train_config = v;
-    else a.overrides.push_back({k, v});
-  }
-  return true;
+void declare(cli::Parser& p, Args& a) {
+  Overrides& o = a.set;
+  p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+  p.option("--train-config", a.train_config, "FILE", "the learner")
+      .shows_default("deploy/config/train.yaml");
+  p.option("--steps", o.steps, "N", "overrides trainer.env_steps");
+  p.option("--minutes", o.minutes, "M", "overrides trainer.wall_minutes");
+  p.option("--objects", o.objects, "N", "overrides trainer.objects");
+  p.option("--targets", o.targets, "T", "overrides trainer.targets");
+  p.option("--out", o.out, "DIR", "overrides trainer.out_dir");
+  p.option("--batch", o.batch, "B", "overrides trainer.batch_size");
+  p.option("--updates-per-step", o.updates_per_step, "U", "overrides trainer.updates_per_step");
+  p.option("--warmup", o.warmup, "N", "overrides trainer.warmup_steps");
+  p.option("--eval-every", o.eval_every, "N", "overrides trainer.eval_every_steps");
+  p.option("--eval-episodes", o.eval_episodes, "N", "overrides trainer.eval_episodes");
+  p.option("--demos", o.demos, "N", "overrides trainer.demo_episodes");
+  p.option("--eval-suite", o.eval_suite, "FILE", "overrides trainer.eval_suite");
+  p.option("--checkpoint-every", o.checkpoint_every, "N",
+           "overrides trainer.checkpoint_every_steps");
+  p.option("--n-step", o.n_step, "N", "overrides replay.n_step");
+  p.option("--gamma", o.gamma, "G", "overrides replay.gamma");
+  p.option("--actor-lr", o.actor_lr, "LR", "overrides agent.actor_lr");
+  p.option("--critic-lr", o.critic_lr, "LR", "overrides agent.critic_lr");
+  p.option("--layer-norm", o.layer_norm, "0|1", "overrides agent.actor/critic.layer_norm");
+  p.option("--seed", o.seed, "S", "overrides the world's seed and agent.seed");
+  p.option("--algo", o.algo, "NAME", "overrides agent.algorithm")
+      .one_of(cli::split_list(kAlgorithmNames));
+  p.option("--max-objects", o.max_objects, "N", "overrides agent.max_objects");
+  p.flag("--no-progress", a.no_progress, "no progress line on stderr");
+  p.flag("--resume", a.resume, "continue from DIR/checkpoint");
 }
 
-Algorithm algorithm_or_throw(const std::string& name) {
-  if (auto a = parse_algorithm(name)) return *a;
-  throw std::invalid_argument("--algo " + name + ": expected one of " + kAlgorithmNames);
+template <class T, class U>
+void apply(const std::optional<T>& flag, U& field) {
+  if (flag) field = *flag;
 }
 
-// Applies one flag; false when the flag is unknown.
-bool apply(const std::string& k, const std::string& v, AppConfig& app, TrainSettings& s) {
+void apply(const Overrides& o, AppConfig& app, TrainSettings& s) {
   TrainerConfig& t = s.trainer;
-  if (k == "--steps") t.env_steps = std::stoll(v);
-  else if (k == "--minutes") t.wall_minutes = std::stod(v);
-  else if (k == "--objects") t.objects = std::stoi(v);
-  else if (k == "--targets") t.targets = std::stoi(v);
-  else if (k == "--out") t.out_dir = v;
-  else if (k == "--batch") t.batch_size = std::stoi(v);
-  else if (k == "--updates-per-step") t.updates_per_step = std::stod(v);
-  else if (k == "--warmup") t.warmup_steps = std::stoll(v);
-  else if (k == "--eval-every") t.eval_every_steps = std::stoll(v);
-  else if (k == "--eval-episodes") t.eval_episodes = std::stoi(v);
-  else if (k == "--demos") t.demo_episodes = std::stoi(v);
-  else if (k == "--eval-suite") t.eval_suite = v;
-  else if (k == "--checkpoint-every") t.checkpoint_every_steps = std::stoll(v);
-  else if (k == "--n-step") s.replay.n_step = std::stoi(v);
-  else if (k == "--gamma") s.replay.gamma = std::stod(v);
-  else if (k == "--actor-lr") s.agent.actor_lr = std::stod(v);
-  else if (k == "--critic-lr") s.agent.critic_lr = std::stod(v);
-  else if (k == "--layer-norm") s.agent.actor.layer_norm = s.agent.critic.layer_norm = v == "1";
-  else if (k == "--seed") app.seed = s.agent.seed = std::stoull(v);
-  else if (k == "--algo") s.algorithm = algorithm_or_throw(v);
-  else if (k == "--max-objects") s.baseline.max_objects = std::stoi(v);
-  else return false;
-  return true;
+  apply(o.steps, t.env_steps), apply(o.minutes, t.wall_minutes);
+  apply(o.objects, t.objects), apply(o.targets, t.targets), apply(o.out, t.out_dir);
+  apply(o.batch, t.batch_size), apply(o.updates_per_step, t.updates_per_step);
+  apply(o.warmup, t.warmup_steps), apply(o.eval_every, t.eval_every_steps);
+  apply(o.eval_episodes, t.eval_episodes), apply(o.demos, t.demo_episodes);
+  apply(o.eval_suite, t.eval_suite), apply(o.checkpoint_every, t.checkpoint_every_steps);
+  apply(o.n_step, s.replay.n_step), apply(o.gamma, s.replay.gamma);
+  apply(o.actor_lr, s.agent.actor_lr), apply(o.critic_lr, s.agent.critic_lr);
+  apply(o.layer_norm, s.agent.actor.layer_norm), apply(o.layer_norm, s.agent.critic.layer_norm);
+  apply(o.seed, app.seed), apply(o.seed, s.agent.seed);
+  if (o.algo) s.algorithm = *parse_algorithm(*o.algo);  // --algo's choices are its names
+  apply(o.max_objects, s.baseline.max_objects);
 }
 
 int run(const Args& a) {
   AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
   TrainSettings s = load_train_settings(a.train_config.empty() ? default_train_settings_path()
                                                                : a.train_config);
-  for (const auto& [k, v] : a.overrides) {
-    if (!apply(k, v, app, s)) {
-      std::fprintf(stderr, "train: unknown option %s (see --help)\n", k.c_str());
-      return 2;
-    }
-  }
+  apply(a.set, app, s);
   s.trainer.resume = a.resume;
   if (a.no_progress) s.trainer.progress = false;
   InProcessTrainer trainer(app, s.trainer, s.agent_config(), s.observation, s.replay);
@@ -125,6 +123,9 @@ int run(const Args& a) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  return flatslide::cli_main<flatslide::Args>("train", argc, argv, flatslide::parse,
-                                               flatslide::print_help, flatslide::run);
+  using namespace flatslide;
+  Args a;
+  cli::Parser p("train", kDescription);
+  declare(p, a);
+  return cli::run_main(p, argc, argv, [&] { return run(a); });
 }

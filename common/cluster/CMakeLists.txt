@@ -4,4 +4,4 @@ add_library(flatslide_cluster src/cluster_config.cc src/cluster_config_dump.cc s
 target_include_directories(flatslide_cluster PUBLIC include)
 target_link_libraries(flatslide_cluster PUBLIC flatslide_transport flatslide_actor
   flatslide_replay_service flatslide_learner flatslide_evaluator flatslide_trainer flatslide_config
-  PRIVATE flatslide_warnings)
+  PRIVATE flatslide_cli flatslide_warnings)

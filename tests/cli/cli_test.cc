@@ -62,7 +62,8 @@ void expect_bad(const std::vector<Bad>& cases) {
 }
 
 TEST(CliValues, Int) {
-  expect_good<int>({{"0", 0}, {"-7", -7}, {"42", 42}, {"2147483647", INT_MAX}, {"-2147483648", INT_MIN}});
+  expect_good<int>(
+      {{"0", 0}, {"-7", -7}, {"42", 42}, {"2147483647", INT_MAX}, {"-2147483648", INT_MIN}});
   expect_bad<int>({{"abc", "--x: 'abc' is not an integer"},
                    {"12x", "--x: '12x' is not an integer"},
                    {"1.5", "--x: '1.5' is not an integer"},
@@ -74,7 +75,8 @@ TEST(CliValues, Int) {
 
 TEST(CliValues, Int64) {
   expect_good<int64_t>({{"-1", -1}, {"9223372036854775807", INT64_MAX}});
-  expect_bad<int64_t>({{"9223372036854775808", "--x: '9223372036854775808' does not fit in a 64-bit integer"},
+  expect_bad<int64_t>({{"9223372036854775808",
+                        "--x: '9223372036854775808' does not fit in a 64-bit integer"},
                        {"5e3", "--x: '5e3' is not an integer"}});
 }
 
@@ -82,7 +84,8 @@ TEST(CliValues, Uint32) {
   expect_good<uint32_t>({{"0", 0u}, {"4294967295", UINT32_MAX}});
   expect_bad<uint32_t>({{"-1", "--x: '-1' is not a non-negative integer"},
                         {"abc", "--x: 'abc' is not a non-negative integer"},
-                        {"4294967296", "--x: '4294967296' does not fit in a 32-bit unsigned integer"}});
+                        {"4294967296",
+                         "--x: '4294967296' does not fit in a 32-bit unsigned integer"}});
 }
 
 TEST(CliValues, Uint64) {
@@ -128,8 +131,9 @@ TEST(CliLists, CommaListReplacesTheDefault) {
   std::vector<std::string> suites = {"r3", "c3"};
   Parser p("prog", "");
   p.option("--suites", suites, "LIST", "");
-  EXPECT_EQ(parse(p, {"--suites", "r6,,c6"}), "");
+  EXPECT_EQ(parse(p, {"--suites", "r6,, c6 ,"}), "");
   EXPECT_EQ(suites, (std::vector<std::string>{"r6", "c6"}));
+  EXPECT_EQ(split_list("ours, pdqn,  ,qtd3"), (std::vector<std::string>{"ours", "pdqn", "qtd3"}));
 }
 
 TEST(CliLists, RepeatedListFlagAppends) {

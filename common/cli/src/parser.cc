@@ -2,6 +2,7 @@
 // --help text from the declarations.
 #include <cstdio>
 #include <exception>
+#include <sstream>
 
 #include "flatslide/cli.h"
 
@@ -40,14 +41,25 @@ std::string join(const std::vector<std::string>& items) {
   return out;
 }
 
-// "  HEAD    text", the text from one column on, continuation lines too.
+// "  HEAD    text", the text from one column on, wrapped at 80 columns and
+// at its line breaks.
 std::string help_line(std::string head, const std::string& text) {
-  constexpr size_t kColumn = 26;
-  head = "  " + head;
-  head += head.size() + 2 <= kColumn ? std::string(kColumn - head.size(), ' ')
-                                     : "\n" + std::string(kColumn, ' ');
-  for (const char c : text) head += c == '\n' ? "\n" + std::string(kColumn, ' ') : std::string(1, c);
-  return head + "\n";
+  constexpr size_t kColumn = 26, kWidth = 80;
+  const std::string indent(kColumn, ' ');
+  std::string out = "  " + head;
+  out += out.size() + 2 <= kColumn ? std::string(kColumn - out.size(), ' ') : "\n" + indent;
+  size_t used = kColumn;  // on the current line
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (used > kColumn) out += "\n" + indent, used = kColumn;
+    std::stringstream words(line);
+    for (std::string word; words >> word;) {
+      if (used > kColumn && used + 1 + word.size() > kWidth) out += "\n" + indent, used = kColumn;
+      if (used > kColumn) out += ' ', ++used;
+      out += word, used += word.size();
+    }
+  }
+  return out + "\n";
 }
 
 // "--name PLACEHOLDER   help (one of ...) (default D)".

@@ -32,8 +32,12 @@ T parse_integer(const std::string& text) {
 
 template <> int parse_value<int>(const std::string& t) { return parse_integer<int>(t); }
 template <> int64_t parse_value<int64_t>(const std::string& t) { return parse_integer<int64_t>(t); }
-template <> uint32_t parse_value<uint32_t>(const std::string& t) { return parse_integer<uint32_t>(t); }
-template <> uint64_t parse_value<uint64_t>(const std::string& t) { return parse_integer<uint64_t>(t); }
+template <> uint32_t parse_value<uint32_t>(const std::string& t) {
+  return parse_integer<uint32_t>(t);
+}
+template <> uint64_t parse_value<uint64_t>(const std::string& t) {
+  return parse_integer<uint64_t>(t);
+}
 
 template <> double parse_value<double>(const std::string& text) {
   double v = 0;
@@ -72,7 +76,8 @@ std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {
-    if (!item.empty()) out.push_back(item);
+    const size_t first = item.find_first_not_of(' '), last = item.find_last_not_of(' ');
+    if (first != std::string::npos) out.push_back(item.substr(first, last + 1 - first));
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "flatslide/process.h"
 
+#include "flatslide/cli.h"
 #include "flatslide/cluster_config.h"
 
 #include <csignal>
@@ -62,52 +63,29 @@ void Heartbeat::send(std::vector<std::pair<std::string, double>> values, const s
   last_ = std::chrono::steady_clock::now();
 }
 
+void add_process_flags(cli::Parser& p, ProcessArgs& a) {
+  p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+  p.option("--train-config", a.train_config, "FILE", "networks, replay, observation, curriculum")
+      .shows_default("deploy/config/train.yaml");
+  p.option("--cluster-config", a.cluster_config, "FILE", "processes and transport")
+      .shows_default("deploy/config/cluster.yaml");
+  p.option("--id", a.id, "N", "this process's id (actor i seeds from seed + i)").max(1000000);
+  p.option("--run-dir", a.run_dir, "DIR", "overrides cluster.yaml's run_dir");
+  p.option("--domain", a.domain, "N", "overrides cluster.yaml's transport.domain_id")
+      .range(0, 232).shows_default("");
+  p.flag("--resume", a.resume, "continue from the run directory's checkpoint/snapshot");
+}
+
 bool parse_process_args(const char* name, int argc, char** argv, ProcessArgs& a) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") {
-      a.help = true;
-      return true;
-    }
-    if (k == "--resume") {
-      a.resume = true;
-      continue;
-    }
-    const bool valued = k == "--config" || k == "--train-config" || k == "--cluster-config" ||
-                        k == "--id" || k == "--run-dir" || k == "--domain";
-    if (!valued) {
-      std::fprintf(stderr, "%s: unknown option '%s' (see --help)\n", name, k.c_str());
-      return false;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "%s: %s needs a value (see --help)\n", name, k.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (k == "--config") a.config = v;
-    else if (k == "--train-config") a.train_config = v;
-    else if (k == "--cluster-config") a.cluster_config = v;
-    else if (k == "--run-dir") a.run_dir = v;
-    else if (k == "--domain") {
-      try {
-        a.domain = std::stoi(v);
-        if (a.domain < 0 || a.domain > 232) throw std::out_of_range("domain");
-      } catch (const std::exception&) {
-        std::fprintf(stderr, "%s: --domain needs a number in [0, 232], got '%s'\n", name, v.c_str());
-        return false;
-      }
-    } else {
-      try {
-        const unsigned long id = std::stoul(v);
-        if (id > 1000000) throw std::out_of_range("id");
-        a.id = static_cast<uint32_t>(id);
-      } catch (const std::exception&) {
-        std::fprintf(stderr, "%s: --id needs a number in [0, 1000000], got '%s'\n", name, v.c_str());
-        return false;
-      }
-    }
+  cli::Parser p(name, "");
+  add_process_flags(p, a);
+  try {
+    a.help = p.parse(argc, argv) == cli::Parsed::kHelp;
+    return true;
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "%s: %s (see --help)\n", name, e.what());
+    return false;
   }
-  return true;
 }
 
 ClusterSettings load_process_settings(const ProcessArgs& a) {
@@ -136,16 +114,10 @@ int process_main(const char* name, int argc, char** argv, const char* descriptio
 }
 
 std::string process_args_help() {
-  return "  --config FILE          the world (default deploy/config/default.yaml)\n"
-         "  --train-config FILE    networks, replay, observation, curriculum\n"
-         "                         (default deploy/config/train.yaml)\n"
-         "  --cluster-config FILE  processes and transport (default deploy/config/cluster.yaml)\n"
-         "  --id N                 this process's id (actor i seeds from seed + i)\n"
-         "  --run-dir DIR          overrides cluster.yaml's run_dir\n"
-         "  --domain N             overrides cluster.yaml's transport.domain_id\n"
-         "  --resume               continue from the run directory's checkpoint/snapshot\n"
-         "  --help                 this text\n"
-         "Stops cleanly on SIGINT/SIGTERM. Logs to stderr.";
+  ProcessArgs unused;
+  cli::Parser p("", "");
+  add_process_flags(p, unused);
+  return p.options_help() + "Stops cleanly on SIGINT/SIGTERM. Logs to stderr.";
 }
 
 }  // namespace flatslide

@@ -52,7 +52,7 @@ std::string to_text(double v);
 std::string to_text(bool v);
 std::string to_text(const std::string& v);
 
-// The non-empty items of "a,b,,c".
+// The non-empty items of "a, b,,c", spaces around them dropped.
 std::vector<std::string> split_list(const std::string& text);
 
 template <class T> std::vector<T> parse_list(const std::string& text) {
@@ -79,6 +79,9 @@ class Flag {
   bool takes_value() const { return takes_value_; }
   bool is_required() const { return required_; }
   int count() const { return count_; }
+  // What --help says when the default is not the variable's value
+  // ("the config's").
+  Flag& shows_default(std::string text) { return default_text_ = std::move(text), *this; }
 
  protected:
   virtual void store(const std::string& text) = 0;
@@ -126,9 +129,7 @@ class Option : public Flag {
   Option& range(Value lo, Value hi) { return min(lo).max(hi); }
   Option& one_of(std::vector<std::string> choices) { return choices_ = std::move(choices), *this; }
   Option& required() { return required_ = true, *this; }
-  // What --help says when the default is not the variable's value
-  // ("the config's").
-  Option& shows_default(std::string text) { return default_text_ = std::move(text), *this; }
+  Option& shows_default(std::string text) { return Flag::shows_default(std::move(text)), *this; }
 
  private:
   void store(const std::string& text) override {

@@ -70,6 +70,9 @@ struct ProcessArgs {
 };
 // False (after printing why) on a bad command line.
 bool parse_process_args(const char* name, int argc, char** argv, ProcessArgs& out);
+// Declares those flags on a program's own parser (one that has more).
+namespace cli { class Parser; }
+void add_process_flags(cli::Parser& parser, ProcessArgs& out);
 // Loads the three config files and applies --run-dir / --domain.
 struct ClusterSettings;
 ClusterSettings load_process_settings(const ProcessArgs& args);
