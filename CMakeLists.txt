@@ -47,6 +47,18 @@ function(flatslide_help_test target)
   set_tests_properties(${target}.help PROPERTIES LABELS "unit")
 endfunction()
 
+# flatslide_bad_flag_test(TARGET FLAG VALUE): the program refuses FLAG VALUE
+# with status 2 and a message naming the flag and the value.
+function(flatslide_bad_flag_test target flag value)
+  string(REGEX REPLACE "^-+" "" short ${flag})
+  set(name ${target}.bad_${short})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${target}> -DNAME=${target}
+                   -DFLAG=${flag} -DVALUE=${value}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/bad_flag_test.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS "unit")
+endfunction()
+
 # Components, in dependency order. A folder is added once it exists.
 # FLATSLIDE_ONLY (a list of folders) builds a subset, for work in progress.
 set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")

@@ -7,18 +7,15 @@
 // one JSON object: success_<suite> (percent) and actions_<suite> (mean
 // actions per episode over ALL episodes), plus actions_success_<suite>.
 //
-// Usage: expert_bench [--suites-dir DIR] [--suites r3,r6,...] [--episodes N]
-//                     [--policy expert|random] [--config FILE] [--seed S]
-//                     [--max-candidates K]
+// Usage: expert_bench --help
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "flatslide/app_config.h"
+#include "flatslide/cli.h"
 #include "flatslide/expert.h"
 #include "flatslide/random_policy.h"
 #include "flatslide/rollout.h"
@@ -52,70 +49,17 @@ struct Figures {
   }
 };
 
-void usage() {
-  std::printf(
-      "expert_bench: a policy's success rate and actions on the evaluation suites\n"
-      "  --suites-dir DIR     suite files (default %s)\n"
-      "  --suites LIST        comma-separated suite names (default r3,r6,r9,c3,c6,c9)\n"
-      "  --episodes N         episodes per suite, the first N scenes (default 100)\n"
-"  --first I            start at scene I (default 0)\n"
-      "  --policy NAME        expert (default) or random\n"
-      "  --config FILE        app config for sim/task/reward (default %s)\n"
-      "  --seed S             base episode seed (default 1)\n"
-      "  --max-candidates K   expert look-ahead candidates per action (default %d)\n"
-      "  --trace              print every expert decision to stderr\n",
-      Options{}.suites_dir.c_str(), Options{}.config.c_str(), ExpertConfig{}.max_candidates);
-}
-
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
-// Returns false (after printing why) on a bad command line.
-bool parse(int argc, char** argv, Options& o, bool& help) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--trace") {
-      o.trace = true;
-      continue;
-    }
-    if (flag == "--help" || flag == "-h") {
-      help = true;
-      return true;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "expert_bench: %s needs a value (see --help)\n", flag.c_str());
-      return false;
-    }
-    const std::string v = argv[++i];
-    if (flag == "--suites-dir") o.suites_dir = v;
-    else if (flag == "--suites") o.suites = split(v);
-    else if (flag == "--episodes") o.episodes = std::atoi(v.c_str());
-    else if (flag == "--first") o.first = std::atoi(v.c_str());
-    else if (flag == "--policy") o.policy = v;
-    else if (flag == "--config") o.config = v;
-    else if (flag == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
-    else if (flag == "--max-candidates") o.max_candidates = std::atoi(v.c_str());
-    else {
-      std::fprintf(stderr, "expert_bench: unknown flag %s (see --help)\n", flag.c_str());
-      return false;
-    }
-  }
-  if (o.policy != "expert" && o.policy != "random") {
-    std::fprintf(stderr, "expert_bench: --policy must be expert or random, not %s\n",
-                 o.policy.c_str());
-    return false;
-  }
-  if (o.episodes < 1 || o.first < 0 || o.max_candidates < 1 || o.suites.empty()) {
-    std::fprintf(stderr, "expert_bench: --episodes, --max-candidates >= 1, --suites non-empty\n");
-    return false;
-  }
-  return true;
+void declare(cli::Parser& p, Options& o) {
+  p.option("--suites-dir", o.suites_dir, "DIR", "suite files");
+  p.option("--suites", o.suites, "LIST", "comma-separated suite names");
+  p.option("--episodes", o.episodes, "N", "episodes per suite, the first N scenes").min(1);
+  p.option("--first", o.first, "I", "start at scene I").min(0);
+  p.option("--policy", o.policy, "NAME", "the policy").one_of({"expert", "random"});
+  p.option("--config", o.config, "FILE", "app config for sim/task/reward");
+  p.option("--seed", o.seed, "S", "base episode seed");
+  p.option("--max-candidates", o.max_candidates, "K", "expert look-ahead candidates per action")
+      .min(1);
+  p.flag("--trace", o.trace, "print every expert decision to stderr");
 }
 
 void tally(Figures& f, const EpisodeSummary& e) {
@@ -205,6 +149,7 @@ std::string json(const std::vector<Figures>& all, const std::string& policy) {
 }
 
 int run(const Options& o) {
+  if (o.suites.empty()) throw cli::UsageError("--suites: no suite named");
   const AppConfig app = load_app_config(o.config);
   const EnvConfig env_config{app.sim, app.task, app.reward};
   std::printf("policy %s, max_steps %d, success in percent of episodes; actions = mean per "
@@ -222,17 +167,9 @@ int run(const Options& o) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  flatslide::Options o;
-  bool help = false;
-  if (!flatslide::parse(argc, argv, o, help)) return 2;
-  if (help) {
-    flatslide::usage();
-    return 0;
-  }
-  try {
-    return flatslide::run(o);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "expert_bench: %s\n", e.what());
-    return 1;
-  }
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("expert_bench", "A policy's success rate and actions on the evaluation suites.");
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return run(o); });
 }

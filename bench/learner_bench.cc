@@ -5,9 +5,8 @@
 // --algo NAME measures a baseline (agent.h) instead: the same figures, with
 // observations counted inside its update (each agent builds its own batch).
 //
-// Usage: learner_bench [--updates N] [--batch B] [--algo NAME] [--context-max 0|1] [--help]
+// Usage: learner_bench --help
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 #include "cpu_time.h"
@@ -15,6 +14,7 @@
 #include "flatslide/agent_policy.h"
 #include "flatslide/app_config.h"
 #include "flatslide/batch_builder.h"
+#include "flatslide/cli.h"
 #include "flatslide/random_policy.h"
 #include "flatslide/recorder.h"
 #include "flatslide/replay_buffer.h"
@@ -138,48 +138,36 @@ int run(int updates, int batch, bool context_max) {
   return 0;
 }
 
+struct Options {
+  int updates = 30;
+  int batch = TrainerConfig{}.batch_size;
+  std::string algo = "ours";
+  bool context_max = PerObjectTd3Config{}.actor.context_max;
+};
+
+constexpr const char* kDescription =
+    "Learner updates/s, samples/s and the 9-object action time of the default\n"
+    "configuration, one thread (CPU time); last line is JSON.";
+
+void declare(cli::Parser& p, Options& o) {
+  p.option("--updates", o.updates, "N", "timed updates");
+  p.option("--batch", o.batch, "B", "transitions per update");
+  p.option("--algo", o.algo, "NAME", "the agent").one_of(cli::split_list(kAlgorithmNames));
+  p.option("--context-max", o.context_max, "0|1",
+           "ours with (1) or without (0) the max over the other objects");
+}
+
 }  // namespace
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  int updates = 30;
-  int batch = flatslide::TrainerConfig{}.batch_size;
-  std::string algo = "ours";
-  bool context_max = flatslide::PerObjectTd3Config{}.actor.context_max;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::printf("usage: learner_bench [--updates N] [--batch B] [--algo NAME] [--context-max 0|1]\n"
-                  "Learner updates/s, samples/s and the 9-object action time of the default\n"
-                  "configuration, one thread (CPU time); last line is JSON. --algo: one of\n"
-                  "ours (default), pdqn, mpdqn, qtd3, arbitrary_td3. --context-max: ours with\n"
-                  "(1) or without (0, the default) the max over the other objects.\n");
-      return 0;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "learner_bench: %s needs a value\n", a.c_str());
-      return 2;
-    }
-    if (a == "--updates") updates = std::atoi(argv[++i]);
-    else if (a == "--batch") batch = std::atoi(argv[++i]);
-    else if (a == "--algo") algo = argv[++i];
-    else if (a == "--context-max") context_max = std::string(argv[++i]) == "1";
-    else {
-      std::fprintf(stderr, "learner_bench: unknown option %s (see --help)\n", a.c_str());
-      return 2;
-    }
-  }
-  try {
-    const auto parsed = flatslide::parse_algorithm(algo);
-    if (!parsed) {
-      std::fprintf(stderr, "learner_bench: --algo %s is not one of %s\n", algo.c_str(),
-                   flatslide::kAlgorithmNames);
-      return 2;
-    }
-    if (*parsed == flatslide::Algorithm::kPerObjectTd3) return flatslide::run(updates, batch, context_max);
-    return flatslide::run_agent(*parsed, updates, batch);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "learner_bench: %s\n", e.what());
-    return 1;
-  }
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("learner_bench", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] {
+    const Algorithm algo = *parse_algorithm(o.algo);  // --algo's choices are its names
+    if (algo == Algorithm::kPerObjectTd3) return run(o.updates, o.batch, o.context_max);
+    return run_agent(algo, o.updates, o.batch);
+  });
 }

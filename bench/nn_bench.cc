@@ -12,16 +12,15 @@
 // are wall clock; the update is given as wall and process CPU time (the
 // latter is less disturbed by other processes on a shared machine).
 //
-// Usage: nn_bench [--updates N] [--batch B]     (last line: one JSON object)
+// Usage: nn_bench --help     (last line: one JSON object)
 #include <sys/resource.h>
 #include <time.h>
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <random>
 #include <string>
 
+#include "flatslide/cli.h"
 #include "flatslide/nn/optim.h"
 #include "flatslide/nn/sequential.h"
 
@@ -165,36 +164,20 @@ int run(const Options& o) {
   return 0;
 }
 
+void declare(cli::Parser& p, Options& o) {
+  p.option("--updates", o.updates, "N", "timed updates").min(1);
+  p.option("--batch", o.batch, "B", "columns per update").min(1);
+}
+
 }  // namespace
 }  // namespace flatslide::nn
 
 int main(int argc, char** argv) {
-  flatslide::nn::Options o;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      std::printf("usage: nn_bench [--updates N] [--batch B]\n"
-                  "Times one learner update of per-object MLPs (actor and twin critics with\n"
-                  "targets) on B columns, one thread; last line is JSON.\n");
-      return 0;
-    }
-  }
-  for (int i = 1; i < argc; i += 2) {
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "nn_bench: %s needs a value (see --help)\n", argv[i]);
-      return 2;
-    }
-    if (!std::strcmp(argv[i], "--updates")) {
-      o.updates = std::atoi(argv[i + 1]);
-    } else if (!std::strcmp(argv[i], "--batch")) {
-      o.batch = std::atoi(argv[i + 1]);
-    } else {
-      std::fprintf(stderr, "usage: nn_bench [--updates N] [--batch B]\n");
-      return 2;
-    }
-  }
-  if (o.updates <= 0 || o.batch <= 0) {
-    std::fprintf(stderr, "nn_bench: --updates and --batch must be positive\n");
-    return 2;
-  }
-  return flatslide::nn::run(o);
+  using namespace flatslide;
+  nn::Options o;
+  cli::Parser p("nn_bench",
+                "Times one learner update of per-object MLPs (actor and twin critics with\n"
+                "targets) on B columns, one thread; last line is JSON.");
+  nn::declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return nn::run(o); });
 }

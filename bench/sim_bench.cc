@@ -14,19 +14,27 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <algorithm>
 #include <vector>
+#include <optional>
 #include <random>
 #include <string>
 
 #include "cpu_time.h"
 #include "flatslide/app_config.h"
+#include "flatslide/cli.h"
 #include "flatslide/scenegen.h"
 #include "flatslide/simulator.h"
 
 namespace flatslide {
 namespace {
+
+// Flags over the config's physics and pusher; unset: the config's value.
+struct Overrides {
+  std::optional<double> timestep, wake, tolerance, drag_speed, drag_accel;
+  std::optional<bool> sleep, vertex;
+  std::optional<int> iterations;
+};
 
 struct Options {
   int scenes = 6;
@@ -34,7 +42,9 @@ struct Options {
   uint64_t seed = 7;
   int only_objects = 0;   // 3, 6 or 9: measure that count only (0 = all three)
   bool reference = true;  // replay every primitive on the 1 ms reference
-  AppConfig app;  // the settings under test: --config file, then overrides
+  std::string config;     // "" = the default config
+  Overrides set;
+  AppConfig app;  // the settings under test: the config file, then the overrides
 };
 
 struct Figures {
@@ -135,45 +145,47 @@ Figures run(int n_objects, const Options& o) {
   return f;
 }
 
-int parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::printf("usage: sim_bench [--config FILE] [--scenes N] [--primitives M] [--seed S]\n"
-                  "                 [--only 3|6|9] [--reference 0|1]\n"
-                  "                 [--timestep S] [--sleep 0|1] [--vertex 0|1] [--wake M] [--tolerance T]\n"
-                  "                 [--iterations N] [--drag-speed M_S] [--drag-accel M_S2]\n"
-                  "--only: one object count (the others print null); --reference 0: no\n"
-                  "accuracy replay (for profiling the fast settings alone; accuracy prints null).\n"
-                  "Primitives per CPU second at 3/6/9 objects and the deviation of the\n"
-                  "default physics from a 1 ms reference; last line is JSON.\n");
-      return 0;
-    }
-    if (i + 1 >= argc) {
-      std::fprintf(stderr, "sim_bench: %s needs a value\n", a.c_str());
-      return 2;
-    }
-    const char* v = argv[++i];
-    if (a == "--scenes") o.scenes = std::atoi(v);
-    else if (a == "--primitives") o.primitives = std::atoi(v);
-    else if (a == "--seed") o.seed = std::strtoull(v, nullptr, 10);
-    else if (a == "--config") o.app = load_app_config(v);
-    else if (a == "--timestep") o.app.sim.physics.timestep = std::atof(v);
-    else if (a == "--sleep") o.app.sim.physics.sleep_far_objects = std::atoi(v) != 0;
-    else if (a == "--vertex") o.app.sim.physics.vertex_table_contacts = std::atoi(v) != 0;
-    else if (a == "--only") o.only_objects = std::atoi(v);
-    else if (a == "--reference") o.reference = std::atoi(v) != 0;
-    else if (a == "--wake") o.app.sim.physics.wake_distance = std::atof(v);
-    else if (a == "--tolerance") o.app.sim.physics.solver_tolerance = std::atof(v);
-    else if (a == "--iterations") o.app.sim.physics.solver_iterations = std::atoi(v);
-    else if (a == "--drag-speed") o.app.sim.pusher.drag_speed = std::atof(v);
-    else if (a == "--drag-accel") o.app.sim.pusher.drag_accel = std::atof(v);
-    else {
-      std::fprintf(stderr, "sim_bench: unknown option %s (see --help)\n", a.c_str());
-      return 2;
-    }
-  }
-  return -1;
+constexpr const char* kDescription =
+    "Primitives per CPU second at 3/6/9 objects and the deviation of the\n"
+    "default physics from a 1 ms reference; last line is JSON.";
+
+void declare(cli::Parser& p, Options& o) {
+  Overrides& v = o.set;
+  p.option("--config", o.config, "FILE", "the settings under test")
+      .shows_default("deploy/config/default.yaml");
+  p.option("--scenes", o.scenes, "N", "random scenes per object count");
+  p.option("--primitives", o.primitives, "M", "random primitives per scene");
+  p.option("--seed", o.seed, "S", "scenes and primitives");
+  p.option("--only", o.only_objects, "3|6|9", "one object count (the others print null)")
+      .one_of({"3", "6", "9"}).shows_default("all three");
+  p.option("--reference", o.reference, "0|1",
+           "0: no accuracy replay (for profiling the fast settings alone; accuracy "
+           "prints null)");
+  p.option("--timestep", v.timestep, "S", "overrides physics.timestep");
+  p.option("--sleep", v.sleep, "0|1", "overrides physics.sleep_far_objects");
+  p.option("--vertex", v.vertex, "0|1", "overrides physics.vertex_table_contacts");
+  p.option("--wake", v.wake, "M", "overrides physics.wake_distance");
+  p.option("--tolerance", v.tolerance, "T", "overrides physics.solver_tolerance");
+  p.option("--iterations", v.iterations, "N", "overrides physics.solver_iterations");
+  p.option("--drag-speed", v.drag_speed, "M_S", "overrides pusher.drag_speed");
+  p.option("--drag-accel", v.drag_accel, "M_S2", "overrides pusher.drag_accel");
+}
+
+template <class T, class U>
+void apply(const std::optional<T>& flag, U& field) {
+  if (flag) field = *flag;
+}
+
+// The config file's settings with the flags' overrides.
+AppConfig settings(const Options& o) {
+  AppConfig app = load_app_config(o.config.empty() ? default_app_config_path() : o.config);
+  PhysicsConfig& ph = app.sim.physics;
+  apply(o.set.timestep, ph.timestep), apply(o.set.sleep, ph.sleep_far_objects);
+  apply(o.set.vertex, ph.vertex_table_contacts), apply(o.set.wake, ph.wake_distance);
+  apply(o.set.tolerance, ph.solver_tolerance), apply(o.set.iterations, ph.solver_iterations);
+  apply(o.set.drag_speed, app.sim.pusher.drag_speed);
+  apply(o.set.drag_accel, app.sim.pusher.drag_accel);
+  return app;
 }
 
 }  // namespace
@@ -181,10 +193,8 @@ int parse(int argc, char** argv, Options& o) {
 
 namespace flatslide {
 namespace {
-int run_bench(int argc, char** argv) {
-  Options o;
-  o.app = load_app_config(default_app_config_path());
-  if (const int rc = parse(argc, argv, o); rc >= 0) return rc;
+int run_bench(Options& o) {
+  o.app = settings(o);
   double rate[3] = {};
   Figures total;
   const int counts[3] = {3, 6, 9};
@@ -237,10 +247,9 @@ int run_bench(int argc, char** argv) {
 }  // namespace flatslide
 
 int main(int argc, char** argv) {
-  try {
-    return flatslide::run_bench(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sim_bench: %s\n", e.what());
-    return 1;
-  }
+  using namespace flatslide;
+  Options o;
+  cli::Parser p("sim_bench", kDescription);
+  declare(p, o);
+  return cli::run_main(p, argc, argv, [&] { return run_bench(o); });
 }

@@ -55,36 +55,38 @@
 //     weights_latency_ms: a 2 MB random blob every 100 ms, one subscriber,
 //       p50 of publish -> take. checksum_ms: one fnv1a64 of 2 MB here.
 //
-// Usage: transport_bench [--help] [options]   (see usage() below)
+// Usage: transport_bench --help
 // Human-readable lines first; the last line is one JSON object.
 #include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
-#include <stdexcept>
 #include <string>
 
+#include "flatslide/cli.h"
 #include "flatslide/transport.h"
 #include "transport_bench_phases.h"
 
 namespace flatslide::bench {
 namespace {
 
-void usage() {
-  std::printf(
-      "usage: transport_bench [options]\n"
-      "  --actor-steps N         env steps per actor run, in-process and over DDS (1000)\n"
-      "  --packets N             default weights packets published at 10 Hz (50)\n"
-      "  --subscribers N         weights subscriber processes (4)\n"
-      "  --replay-transitions N  transitions inserted into the replay core (200000)\n"
-      "  --samples N             128-transition samples drawn from it (2000)\n"
-      "  --batches N             raw transitions phase: batches of 32 (400)\n"
-      "  --requests N            raw sample round trips (200)\n"
-      "  --weights N             raw 2 MB weights packets at 10 Hz (20)\n"
-      "  forked processes on this host, each with its own DDS participant;\n"
-      "  what each figure measures: the header of bench/transport_bench.cc;\n"
-      "  last line: one JSON object\n");
+constexpr const char* kDescription =
+    "Forked processes on this host, each with its own DDS participant; what each\n"
+    "figure measures: the header of bench/transport_bench.cc; last line: one JSON\n"
+    "object.";
+
+void declare(cli::Parser& p, Options& o) {
+  p.option("--actor-steps", o.actor_steps, "N", "env steps per actor run, in-process and over DDS")
+      .min(1);
+  p.option("--packets", o.packets, "N", "default weights packets published at 10 Hz").min(1);
+  p.option("--subscribers", o.subscribers, "N", "weights subscriber processes").min(1);
+  p.option("--replay-transitions", o.replay_transitions, "N",
+           "transitions inserted into the replay core").min(1);
+  p.option("--samples", o.samples, "N", "128-transition samples drawn from it").min(1);
+  p.option("--batches", o.batches, "N", "raw transitions phase: batches of 32").min(1);
+  p.option("--requests", o.requests, "N", "raw sample round trips").min(1);
+  p.option("--weights", o.weights, "N", "raw 2 MB weights packets at 10 Hz").min(1);
 }
 
 double checksum_ms() {
@@ -93,26 +95,6 @@ double checksum_ms() {
   volatile uint64_t h = protocol::fnv1a64(blob);
   (void)h;
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") return false;
-    if (i + 1 >= argc) throw std::invalid_argument("bench: " + a + " needs a value");
-    const int v = std::stoi(argv[++i]);
-    if (v < 1) throw std::invalid_argument("bench: " + a + " must be at least 1");
-    if (a == "--batches") o.batches = v;
-    else if (a == "--requests") o.requests = v;
-    else if (a == "--weights") o.weights = v;
-    else if (a == "--actor-steps") o.actor_steps = v;
-    else if (a == "--packets") o.packets = v;
-    else if (a == "--subscribers") o.subscribers = v;
-    else if (a == "--replay-transitions") o.replay_transitions = v;
-    else if (a == "--samples") o.samples = v;
-    else throw std::invalid_argument("bench: unknown option " + a);
-  }
-  return true;
 }
 
 int run(const Options& o) {
@@ -146,16 +128,16 @@ int run(const Options& o) {
 }  // namespace flatslide::bench
 
 int main(int argc, char** argv) {
-  try {
-    flatslide::bench::Options o;
-    if (!flatslide::bench::parse(argc, argv, o)) {
-      flatslide::bench::usage();
-      return 0;
+  using namespace flatslide;
+  bench::Options o;
+  cli::Parser p("transport_bench", bench::kDescription);
+  bench::declare(p, o);
+  return cli::run_main(p, argc, argv, [&] {
+    try {
+      return bench::run(o);
+    } catch (...) {
+      bench::kill_children();  // no forked process outlives a failed phase
+      throw;
     }
-    return flatslide::bench::run(o);
-  } catch (const std::exception& e) {
-    flatslide::bench::kill_children();
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -7,6 +7,6 @@ target_link_libraries(flatslide_masks
   PRIVATE opencv_imgproc opencv_imgcodecs flatslide_warnings)
 
 add_executable(masks_bench bench/masks_bench.cc)
-target_link_libraries(masks_bench PRIVATE flatslide_masks opencv_imgproc flatslide_warnings)
+target_link_libraries(masks_bench PRIVATE flatslide_cli flatslide_masks opencv_imgproc flatslide_warnings)
 
 flatslide_help_test(masks_bench)

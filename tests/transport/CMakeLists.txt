@@ -8,7 +8,7 @@ flatslide_test(transport_test
 target_include_directories(transport_test PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/src)
 
 add_executable(transport_probe transport_probe.cc)
-target_link_libraries(transport_probe PRIVATE flatslide_transport flatslide_warnings)
+target_link_libraries(transport_probe PRIVATE flatslide_cli flatslide_transport flatslide_warnings)
 flatslide_help_test(transport_probe)
 add_test(NAME transport_netns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE:transport_probe>)

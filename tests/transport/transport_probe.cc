@@ -4,12 +4,11 @@
 // 1 when --seconds pass without one.
 #include <chrono>
 #include <cstdio>
-#include <cstring>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <thread>
 
+#include "flatslide/cli.h"
 #include "flatslide/transport.h"
 
 namespace {
@@ -17,36 +16,22 @@ namespace {
 using flatslide::transport::TransportConfig;
 using Clock = std::chrono::steady_clock;
 
-const char* kUsage =
-    "usage: transport_probe publish|read [--domain N] [--peers A,B] [--listen ADDR]\n"
-    "                       [--shm 0|1] [--prefix P] [--seconds S]\n"
-    "  publish: 1 MB weights every 200 ms; read: exit 0 on the first valid sample\n";
-
 struct Args {
   std::string mode;
   TransportConfig config;
   double seconds = 20;  // s
 };
 
-bool parse(int argc, char** argv, Args& a) {
-  if (argc < 2) return false;
-  a.mode = argv[1];
-  for (int i = 2; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--domain") a.config.domain_id = std::stoi(v);
-    else if (k == "--listen") a.config.listen_address = v;
-    else if (k == "--shm") a.config.shared_memory = v == "1";
-    else if (k == "--prefix") a.config.topic_prefix = v;
-    else if (k == "--seconds") a.seconds = std::stod(v);
-    else if (k == "--peers") {
-      a.config.discovery = "peers";
-      std::stringstream s(v);
-      for (std::string p; std::getline(s, p, ',');) a.config.peers.push_back(p);
-    } else {
-      return false;
-    }
-  }
-  return a.mode == "publish" || a.mode == "read";
+void declare(flatslide::cli::Parser& p, Args& a) {
+  p.positional("MODE", a.mode, "publish: 1 MB weights every 200 ms; read: exit 0 on the first "
+                               "valid sample")
+      .one_of({"publish", "read"}).required();
+  p.option("--domain", a.config.domain_id, "N", "the DDS domain").range(0, 232);
+  p.option("--peers", a.config.peers, "A,B", "discovery by these peers' IPv4 addresses");
+  p.option("--listen", a.config.listen_address, "ADDR", "this host's IPv4 address");
+  p.option("--shm", a.config.shared_memory, "0|1", "shared-memory transport");
+  p.option("--prefix", a.config.topic_prefix, "P", "topic prefix");
+  p.option("--seconds", a.seconds, "S", "how long to publish, or to wait for a sample");
 }
 
 int publish(flatslide::transport::Node& node, double seconds) {
@@ -83,20 +68,13 @@ int read(flatslide::transport::Node& node, double seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && (!std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h"))) {
-    std::cout << kUsage;
-    return 0;
-  }
   Args a;
-  if (!parse(argc, argv, a)) {
-    std::cerr << kUsage;
-    return 2;
-  }
-  try {
+  flatslide::cli::Parser p("transport_probe",
+                           "Publishes or reads weights over the transport, for the two-host test.");
+  declare(p, a);
+  return flatslide::cli::run_main(p, argc, argv, [&] {
+    if (p.given("--peers")) a.config.discovery = "peers";
     flatslide::transport::Node node(a.config, "probe-" + a.mode);
     return a.mode == "publish" ? publish(node, a.seconds) : read(node, a.seconds);
-  } catch (const std::exception& e) {
-    std::cerr << "probe: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

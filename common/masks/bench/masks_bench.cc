@@ -6,13 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
 
+#include "flatslide/cli.h"
 #include "flatslide/masks.h"
 
 namespace flatslide {
@@ -83,19 +83,7 @@ void opencv_global(const Scene& scene, const std::vector<ObjectState>& states,
   cv::bitwise_and(masks[0], 1 - masks[1], masks[2]);
 }
 
-int run(int argc, char** argv) {
-  if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-    std::printf("usage: masks_bench [--png DIR]\n"
-                "Times global masks (64x64), egocentric masks of 9 objects (8/16/24/32 px;\n"
-                "centre-inside pixels, then area coverage), feature vectors and the task\n"
-                "judgement; last line is JSON (microseconds).\n"
-                "--png DIR also writes the bench scene's masks as PNG images.\n");
-    return 0;
-  }
-  if (argc != 1 && !(argc == 3 && std::strcmp(argv[1], "--png") == 0)) {
-    std::fprintf(stderr, "masks_bench: unknown arguments (see --help)\n");
-    return 2;
-  }
+int run(const std::string& png_dir) {
   Scene scene;
   std::vector<ObjectState> states;
   bench_scene(scene, states);
@@ -139,13 +127,20 @@ int run(int argc, char** argv) {
     std::printf("%s\"%s\":%.3f", i ? "," : "", figures[i].first.c_str(), figures[i].second);
   }
   std::printf("}\n");
-  if (argc == 3 && std::strcmp(argv[1], "--png") == 0) {
-    save_masks_png(argv[2], scene, states, MaskConfig{}, ws, /*k=*/0);
-  }
+  if (!png_dir.empty()) save_masks_png(png_dir, scene, states, MaskConfig{}, ws, /*k=*/0);
   return 0;
 }
 
 }  // namespace
 }  // namespace flatslide
 
-int main(int argc, char** argv) { return flatslide::run(argc, argv); }
+int main(int argc, char** argv) {
+  std::string png_dir;
+  flatslide::cli::Parser p(
+      "masks_bench",
+      "Times global masks (64x64), egocentric masks of 9 objects (8/16/24/32 px;\n"
+      "centre-inside pixels, then area coverage), feature vectors and the task\n"
+      "judgement; last line is JSON (microseconds).");
+  p.option("--png", png_dir, "DIR", "also write the bench scene's masks as PNG images there");
+  return flatslide::cli::run_main(p, argc, argv, [&] { return flatslide::run(png_dir); });
+}
