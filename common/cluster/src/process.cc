@@ -72,7 +72,7 @@ void add_process_flags(cli::Parser& p, ProcessArgs& a) {
   p.option("--id", a.id, "N", "this process's id (actor i seeds from seed + i)").max(1000000);
   p.option("--run-dir", a.run_dir, "DIR", "overrides cluster.yaml's run_dir");
   p.option("--domain", a.domain, "N", "overrides cluster.yaml's transport.domain_id")
-      .range(0, 232).shows_default("");
+      .range(0, 232).shows_default("cluster.yaml's");
   p.flag("--resume", a.resume, "continue from the run directory's checkpoint/snapshot");
 }
 
