@@ -3,4 +3,4 @@
 # line). Knows no process: their settings are composed in cluster/.
 add_library(flatslide_process src/process.cc)
 target_include_directories(flatslide_process PUBLIC include)
-target_link_libraries(flatslide_process PUBLIC flatslide_transport PRIVATE flatslide_warnings)
+target_link_libraries(flatslide_process PUBLIC flatslide_transport PRIVATE flatslide_cli flatslide_warnings)

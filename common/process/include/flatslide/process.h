@@ -69,6 +69,9 @@ struct ProcessArgs {
 };
 // False (after printing why) on a bad command line.
 bool parse_process_args(const char* name, int argc, char** argv, ProcessArgs& out);
+// Declares those flags on a program's own parser (one that has more).
+namespace cli { class Parser; }
+void add_process_flags(cli::Parser& parser, ProcessArgs& out);
 // The shared part of every --help.
 std::string process_args_help();
 
