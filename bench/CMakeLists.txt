@@ -6,6 +6,10 @@ target_link_libraries(sim_bench PRIVATE flatslide_cli flatslide_sim flatslide_sc
 flatslide_help_test(sim_bench)
 flatslide_bad_flag_test(sim_bench --only 4)
 
+add_executable(masks_bench masks_bench.cc)
+target_link_libraries(masks_bench PRIVATE flatslide_cli flatslide_masks opencv_imgproc flatslide_warnings)
+flatslide_help_test(masks_bench)
+
 add_executable(expert_bench expert_bench.cc)
 target_link_libraries(expert_bench PRIVATE flatslide_cli flatslide_expert flatslide_config flatslide_warnings)
 target_compile_definitions(expert_bench PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
