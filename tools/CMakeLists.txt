@@ -84,3 +84,12 @@ if(TARGET flatslide_env)
     flatslide_warnings)
   flatslide_help_test(guard_probe)
 endif()
+
+# step_tally: what the steps of a policy's episodes did, by how the episodes ended.
+if(TARGET flatslide_trainer)
+  add_executable(step_tally step_tally.cc)
+  target_link_libraries(step_tally PRIVATE flatslide_cli flatslide_trainer flatslide_algo
+    flatslide_expert flatslide_config flatslide_warnings)
+  flatslide_help_test(step_tally)
+  flatslide_bad_flag_test(step_tally --episodes abc)
+endif()

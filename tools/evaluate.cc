@@ -37,7 +37,8 @@ constexpr const char* kDescription =
     "from --train-config, or, when none of these is given, from RUN/train.yaml\n"
     "when the run wrote one) on the suite files deploy/suites/<name>.yaml,\n"
     "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
-    "a last JSON line with success_<suite> (percent) and actions_<suite>.";
+    "a last JSON line with success_<suite> (percent), actions_<suite> (mean over all\n"
+    "episodes) and actions_success_<suite> (mean over the successful ones).";
 
 void declare(cli::Parser& p, Args& a) {
   p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the agent; none: the scripted expert");
@@ -90,14 +91,16 @@ int run(const Args& a) {
     const EpisodeTally t = agent ? run_agent_episodes(env, *agent, scenes, app.seed)
                                  : run_episodes(env, expert, scenes, app.seed);
     const double success = 100.0 * t.success_rate(), mean = t.mean_actions();
+    const double mean_success = t.mean_success_actions();
     std::printf(
-        "%s: %d episodes, success %.1f%%, actions %.2f, falls %d (slid object %d, a target %d), "
-        "step limits %d\n",
-        name.c_str(), t.episodes, success, mean, t.falls, t.falls_pushed, t.falls_target,
-        t.step_limits);
-    char buf[128];
-    std::snprintf(buf, sizeof(buf), ", \"success_%s\": %.1f, \"actions_%s\": %.2f", name.c_str(),
-                  success, name.c_str(), mean);
+        "%s: %d episodes, success %.1f%%, actions %.2f (successful episodes %.2f), falls %d "
+        "(slid object %d, a target %d), step limits %d\n",
+        name.c_str(), t.episodes, success, mean, mean_success, t.falls, t.falls_pushed,
+        t.falls_target, t.step_limits);
+    char buf[192];
+    std::snprintf(buf, sizeof(buf),
+                  ", \"success_%s\": %.1f, \"actions_%s\": %.2f, \"actions_success_%s\": %.2f",
+                  name.c_str(), success, name.c_str(), mean, name.c_str(), mean_success);
     json += buf;
   }
   std::printf("%s}\n", json.c_str());

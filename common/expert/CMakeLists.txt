@@ -6,7 +6,8 @@ add_library(flatslide_expert
   src/planar.cc
   src/proposals.cc
   src/expert.cc
-  src/demo_start.cc)
+  src/demo_start.cc
+  src/step_tally.cc)
 target_include_directories(flatslide_expert PUBLIC include PRIVATE src)
 target_link_libraries(flatslide_expert
   PUBLIC flatslide_env

@@ -22,7 +22,10 @@ void tally_episode(EpisodeTally& t, const SlideEnv& env, int last_slid, const St
   ++t.episodes;
   t.actions += env.steps();
   switch (env.end()) {
-    case EpisodeEnd::kSuccess: ++t.successes; break;
+    case EpisodeEnd::kSuccess:
+      ++t.successes;
+      t.success_actions += env.steps();
+      break;
     case EpisodeEnd::kStepLimit: ++t.step_limits; break;
     case EpisodeEnd::kFell: {
       ++t.falls;

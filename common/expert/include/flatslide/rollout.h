@@ -35,9 +35,15 @@ struct EpisodeTally {
   int falls_pushed = 0;  // of the falls: the slid object itself fell (overshoot)
   int falls_target = 0;  // of the falls: a target fell (pushed or knocked off)
   int step_limits = 0;
-  int actions = 0;  // summed over all episodes
+  int actions = 0;          // summed over all episodes
+  int success_actions = 0;  // summed over the successful ones
   double success_rate() const { return episodes > 0 ? double(successes) / episodes : 0; }
   double mean_actions() const { return episodes > 0 ? double(actions) / episodes : 0; }
+  // Mean actions of the successful episodes (0 when none succeeded): the
+  // paper does not say which of the two means its tables count.
+  double mean_success_actions() const {
+    return successes > 0 ? double(success_actions) / successes : 0;
+  }
 };
 
 // Counts the episode that just ended in `env`; `last_slid` is the object the
