@@ -5,24 +5,27 @@
 # each process logs to RUN_DIR/logs/NAME.log. Ctrl-C (or --duration) stops
 # everything cleanly: the learner writes a final checkpoint and the replay
 # its snapshot. A process that dies is restarted with --resume (it rejoins
-# from the last checkpoint/snapshot; the loss is logged). A fresh run first
-# makes the demonstration file (replay.demo_file) unless it matches already.
+# from the last checkpoint/snapshot; the loss is logged). A fresh run's
+# demonstration buffer B_d comes from replay.demo_file when it matches the
+# settings; otherwise the replay records it on a thread of its own while
+# training runs (B_d grows; the file is written when it is complete), or,
+# with --demos-first, tools/record_demos makes the file on both cores first.
 # Settings: a fresh run copies the three config files (those given, else
 # deploy/config/'s) into RUN_DIR/config/, and every process, restarts and
 # --resume included, reads those copies, so editing deploy/config/ during a
 # run changes nothing in it. With --resume, a file given replaces its copy.
 #
 #   deploy/run_local.sh --actors 2 [--resume] [--run-dir DIR] [--domain N]
-#                       [--duration SECONDS] [--no-evaluator] [--no-build]
+#                       [--duration SECONDS] [--no-evaluator] [--no-build] [--demos-first]
 #                       [--config F] [--train-config F] [--cluster-config F]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
 
-actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1
+actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 demos_first=0
 declare -A given=()
-usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --actors) actors=$2; shift 2 ;;
@@ -32,6 +35,7 @@ while [ $# -gt 0 ]; do
     --duration) duration=$2; shift 2 ;;
     --no-evaluator) evaluator=0; shift ;;
     --no-build) build=0; shift ;;
+    --demos-first) demos_first=1; shift ;;
     --config) given[world]=$2; shift 2 ;;
     --train-config) given[train]=$2; shift 2 ;;
     --cluster-config) given[cluster]=$2; shift 2 ;;
@@ -69,9 +73,10 @@ common=("${cfg[@]}" --run-dir "$run_dir")
 # Eigen and OpenMP: one thread per process (2 cores are shared by all).
 export OMP_NUM_THREADS=1
 
-# A fresh run's demonstration buffer: made beforehand on both cores
-# (replay.demo_file; nothing to do when it already matches the settings).
-if [ -z "$resume" ]; then
+# --demos-first: the demonstration file made beforehand on both cores
+# (nothing to do when it already matches the settings). Off by default: the
+# learner's first update waited the 15-20 minutes the recording takes.
+if [ -z "$resume" ] && [ "$demos_first" = 1 ]; then
   "$build_dir/tools/record_demos" "${cfg[@]}" --if-missing
 fi
 
