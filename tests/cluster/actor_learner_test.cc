@@ -2,6 +2,8 @@
 // three of actor -> replay -> learner -> weights -> actor in one process.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "cluster_fixture.h"
 #include "flatslide/replay_service.h"
 #include "flatslide/weights_codec.h"
@@ -213,38 +215,65 @@ TEST(LearnerCoreTest, ACheckpointRestoresWeightsCountersAndCurriculum) {
   EXPECT_EQ(b.next_weights().blob, a.next_weights().blob);
 }
 
-// actor -> replay -> learner -> weights -> actor, all in this process.
-TEST(PipelineTest, TrainingAdvancesAndWeightsReachTheActor) {
-  ReplayConfig rc;
-  rc.min_size_to_sample = 20;
-  rc.samples_per_insert = 8;
-  rc.samples_per_insert_tolerance = 64;
-  ReplayService replay(rc, {});
-  LearnerConfig lc;
-  lc.batch_size = 8;
-  lc.publish_every_updates = 5;
-  lc.curriculum = false;
-  LearnerCore learner(world(), lc, small_learner_model(), small_learned(), fresh_dir("flatslide_pipeline"));
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
+// actor -> replay -> learner -> weights -> actor, all in this process: the
+// replay's first batch once it holds min_size transitions, a batch of 8 at
+// every env step, weights to the actor every 5 updates.
+struct Pipeline {
+  ReplayService replay;
+  LearnerCore learner;
+  ActorCore actor;
   uint64_t request = 0;
-  for (int step = 0; step < 120; ++step) {
-    actor.step();
-    protocol::TransitionBatch b;
-    while (actor.take_batch(b)) replay.receive(b);
-    protocol::EpisodeResult r;
-    while (actor.take_episode(r)) learner.on_episode(r);
-    replay.drain();
-    const auto reply = replay.sample({0, ++request, 8});
-    if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions);
-    if (learner.weights_due()) {
-      std::string error;
-      ASSERT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;
+
+  static ReplayConfig replay_config(int64_t min_size) {
+    ReplayConfig rc;
+    rc.min_size_to_sample = min_size;
+    rc.samples_per_insert = 8;
+    rc.samples_per_insert_tolerance = 64;
+    return rc;
+  }
+  static LearnerConfig learner_config() {
+    LearnerConfig lc;
+    lc.batch_size = 8;
+    lc.publish_every_updates = 5;
+    lc.curriculum = false;
+    return lc;
+  }
+  Pipeline(int64_t min_size, std::unique_ptr<Agent> learns, std::unique_ptr<Agent> acts,
+           const std::string& dir)
+      : replay(replay_config(min_size), {}),
+        learner(world(), learner_config(), small_learner_model(), std::move(learns),
+                fresh_dir(dir)),
+        actor(world(), fixed_actor(0), small_actor_model(), std::move(acts), 1) {}
+
+  // `steps` env steps; every batch the actor publishes passes `seen` first.
+  void run(int steps, const std::function<void(const protocol::TransitionBatch&)>& seen = {}) {
+    for (int step = 0; step < steps; ++step) {
+      actor.step();
+      protocol::TransitionBatch b;
+      while (actor.take_batch(b)) {
+        if (seen) seen(b);
+        EXPECT_EQ(replay.receive(b), "");
+      }
+      protocol::EpisodeResult r;
+      while (actor.take_episode(r)) learner.on_episode(r);
+      replay.drain();
+      const auto reply = replay.sample({0, ++request, 8});
+      if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions);
+      if (learner.weights_due()) {
+        std::string error;
+        EXPECT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;
+      }
     }
   }
-  EXPECT_GT(learner.counters().updates, 50);
-  EXPECT_GT(actor.weights_version(), 5u);
-  EXPECT_GT(learner.counters().episodes, 5);
-  EXPECT_EQ(replay.figures().lost_batches, 0u);
+};
+
+TEST(PipelineTest, TrainingAdvancesAndWeightsReachTheActor) {
+  Pipeline p(/*min_size=*/20, small_learned(), small_learned(), "flatslide_pipeline");
+  p.run(120);
+  EXPECT_GT(p.learner.counters().updates, 50);
+  EXPECT_GT(p.actor.weights_version(), 5u);
+  EXPECT_GT(p.learner.counters().episodes, 5);
+  EXPECT_EQ(p.replay.figures().lost_batches, 0u);
 }
 
 // The cores know the Agent interface only: every baseline runs through
@@ -252,41 +281,16 @@ TEST(PipelineTest, TrainingAdvancesAndWeightsReachTheActor) {
 class EveryAlgorithmTest : public ::testing::TestWithParam<Algorithm> {};
 
 TEST_P(EveryAlgorithmTest, RunsThroughTheCoresAndItsWeightsReachTheActor) {
-  ReplayConfig rc;
-  rc.min_size_to_sample = 12;
-  rc.samples_per_insert = 8;
-  rc.samples_per_insert_tolerance = 64;
-  ReplayService replay(rc, {});
-  LearnerConfig lc;
-  lc.batch_size = 8;
-  lc.publish_every_updates = 5;
-  lc.curriculum = false;
   const std::string name(algorithm_name(GetParam()));
-  LearnerCore learner(world(), lc, small_learner_model(), small_agent_of(GetParam()),
-                      fresh_dir("flatslide_every_" + name));
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_agent_of(GetParam()), 1);
-  uint64_t request = 0;
+  Pipeline p(/*min_size=*/12, small_agent_of(GetParam()), small_agent_of(GetParam()),
+             "flatslide_every_" + name);
   bool pressed = false;  // ArbitraryTD3's transitions carry its own primitive
-  for (int step = 0; step < 60; ++step) {
-    actor.step();
-    protocol::TransitionBatch b;
-    while (actor.take_batch(b)) {
-      for (const Transition& t : b.transitions) pressed = pressed || t.action.is_press;
-      ASSERT_EQ(replay.receive(b), "");
-    }
-    protocol::EpisodeResult r;
-    while (actor.take_episode(r)) learner.on_episode(r);
-    replay.drain();
-    const auto reply = replay.sample({0, ++request, 8});
-    if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions);
-    if (learner.weights_due()) {
-      std::string error;
-      ASSERT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;
-    }
-  }
-  EXPECT_GT(learner.counters().updates, 20);
-  EXPECT_GT(actor.weights_version(), 3u);
-  EXPECT_EQ(learner.agent().algorithm(), GetParam());
+  p.run(60, [&](const protocol::TransitionBatch& b) {
+    for (const Transition& t : b.transitions) pressed = pressed || t.action.is_press;
+  });
+  EXPECT_GT(p.learner.counters().updates, 20);
+  EXPECT_GT(p.actor.weights_version(), 3u);
+  EXPECT_EQ(p.learner.agent().algorithm(), GetParam());
   EXPECT_EQ(pressed, GetParam() == Algorithm::kArbitraryTd3);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "flatslide/transition.h"
+#include "../replay/replay_test_util.h"
 
 namespace flatslide::testing {
 
@@ -43,28 +44,10 @@ void expect_rows(const M& valid, const std::vector<MutationRow<M>>& rows, Check 
   }
 }
 
-// A valid 1-step transition of `objects` rectangles on the default table;
-// object 0 is the target and moves 2 cm.
+// A valid 1-step transition of `objects` rectangles on the default table
+// (the replay tests' make_transition); object 0 is the target and moves 2 cm.
 inline Transition valid_transition(int objects = 2) {
-  Transition t;
-  for (int i = 0; i < objects; ++i) {
-    ObjectRecord o;
-    o.shape = {ShapeKind::kRectangle, 0.06, 0.05, 0.015};
-    o.pose = {-0.15 + 0.08 * i, 0.02, 0.1};
-    o.z = 0.0075;
-    o.target = i == 0;
-    t.state.objects.push_back(o);
-  }
-  t.next = t.state;
-  t.next.objects[0].pose.x += 0.02;
-  t.action.chosen = {0, 0.02, 0.0};
-  t.action.executed_distance = 0.02;
-  t.action.executed = true;
-  t.reward.total = -1;
-  t.reward.sparse = -1;
-  t.n_step_return = -1;
-  t.discount = 0.95;
-  t.episode_id = 7;
+  Transition t = make_transition(/*episode_id=*/7, objects);
   t.step = 3;
   t.actor_id = 1;
   return t;
