@@ -93,3 +93,11 @@ if(TARGET flatslide_trainer)
   flatslide_help_test(step_tally)
   flatslide_bad_flag_test(step_tally --episodes abc)
 endif()
+
+# offline_train: the imitation ceiling, an agent trained on B_d alone.
+if(TARGET flatslide_cluster)
+  add_executable(offline_train offline_train.cc)
+  target_link_libraries(offline_train PRIVATE flatslide_cli flatslide_cluster flatslide_warnings)
+  flatslide_help_test(offline_train)
+  flatslide_bad_flag_test(offline_train --updates 0)
+endif()

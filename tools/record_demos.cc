@@ -27,9 +27,9 @@ constexpr const char* kDescription =
     "into B_d at a fresh start (cluster replay.demo_episodes of them, the same\n"
     "scenes, seeds and order as the replay's own recording) on N threads, and\n"
     "writes them to --out and FILE.txt. --if-missing: do nothing when FILE already\n"
-    "matches the settings (deploy/run_local.sh calls it so before a fresh run).\n"
-    "The result does not depend on N. Progress on stderr; exit 0 when the file is\n"
-    "written or already matches.";
+    "matches the settings (deploy/run_local.sh --demos-first calls it so before a\n"
+    "fresh run). The result does not depend on N. Progress on stderr; exit 0 when\n"
+    "the file is written or already matches.";
 
 void declare(cli::Parser& p, Args& a) {
   p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");

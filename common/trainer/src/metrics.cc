@@ -1,4 +1,4 @@
-#include "metrics.h"
+#include "flatslide/metrics_writer.h"
 
 #include <filesystem>
 #include <ctime>

@@ -21,7 +21,7 @@
 #include "flatslide/scenegen.h"
 #include "flatslide/scene_file.h"
 #include "best_weights.h"
-#include "metrics.h"
+#include "flatslide/metrics_writer.h"
 
 namespace flatslide {
 

@@ -1,4 +1,5 @@
-// JSON-lines metrics of a training run (internal to common/trainer).
+// JSON-lines metrics of a training run (the trainer's metrics.jsonl, which
+// tools/plot_metrics draws; also written by tools/offline_train).
 #pragma once
 
 #include <cstdio>
