@@ -52,7 +52,7 @@ agent:                           # the learner; TD3 settings below serve every a
   critic_encoder: [128, 128]     # widths, per-object encoder of each critic
   critic_head: [128]             # widths, critic head
   layer_norm: true               # bool, LayerNorm after every hidden layer
-  context_max: false             # bool, heads also see the max over the other objects' encodings (docs/learning.md); runs/full6 had it on
+  context_max: false             # bool, heads also see the max over the other objects' encodings (docs/learning.md); off: learned more slowly with it
   preact_penalty: 0.01           # unitless, mean(u^2) weight keeping tanh(u) unsaturated
   bc_weight: 1.0                 # unitless, Q-filtered behaviour cloning toward stored actions (ours, qtd3); 0 = the paper's actor loss
   actor_lr: 0.0003               # Adam learning rate of the policy
@@ -77,5 +77,5 @@ replay:                          # train buffer B_t and demo buffer B_d
 observation:                     # what the networks see of an object
   ego_size: 8                    # px, egocentric masks are ego_size x ego_size (0 = none)
   ego_window: 0.3                # m, side of the egocentric window
-  ego_coverage: true             # bool, pixels hold the fraction of their area covered (exact) instead of 0 / 1 (centre inside); true since runs/full5
+  ego_coverage: true             # bool, pixels hold the fraction of their area covered (exact) instead of 0 / 1 (centre inside)
   ego_channels: [true, true, false, true, false]  # self, others, targets, table, outside

@@ -180,11 +180,10 @@ static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, dou
 constexpr double kShoveSlack = 0.002;
 // m: a drag overlapping an object across its direction by less only grazes
 // it (deflects it sideways) in the shove model. 1 cm: with this constant
-// set to 0 / 0.01 / 0.02 m by hand (2026-12-15; `build/tools/evaluate
-// --config F --suites c9,c6 --episodes 50`, F the shove guard on) the
-// scripted expert took 8.90 / 8.20 / 8.04 actions on c9 and 4.80 / 4.44 /
-// 3.96 on c6; runs/full9's weights scored the same at 0 and 0.01 (r9 50 /
-// 48, c3 82 / 81, c6 49 / 48%).
+// set to 0 / 0.01 / 0.02 m by hand (`build/tools/evaluate --config F
+// --suites c9,c6 --episodes 50`, F the shove guard on) the scripted expert
+// took 8.90 / 8.20 / 8.04 actions on c9 and 4.80 / 4.44 / 3.96 on c6, and
+// a trained agent scored the same at 0 and 0.01.
 constexpr double kShoveMinOverlap = 0.01;
 
 // With PrimitiveConfig::guard_shoved, shortens the planned drag of object

@@ -10,12 +10,12 @@
 //                 Lengths in decimetres, as the observation's.
 // Why the displacement (agent.critic_displacement, ours beyond the paper):
 // a push past the edge is the largest share of falls with two targets (the
-// slid target itself fell in 45 of 66 r6 falls, runs/full7 at update 75k),
+// slid target itself fell in about two thirds of the r6 falls measured),
 // and whether it falls is a product of d, theta and the object's margins
 // that the critic's MLP must otherwise learn; here the margin after the
 // push is one input. The clip of d to the reach and pusher slip are not
-// modelled (they are for the critic to learn). Off by default: runs/full8,
-// with it on, learned like the defaults (docs/learning.md).
+// modelled (they are for the critic to learn). Off by default: a full run
+// with it on learned no better than the defaults (docs/learning.md).
 #pragma once
 
 #include <vector>

@@ -69,9 +69,8 @@ struct PerObjectTd3Config {
   // LayerNorm on by default: the one-object runs of docs/learning.md learned
   // to 94% with it, and without it stalled below 50%.
   // The max over the other objects in the heads' context (set_net.h) is
-  // off: runs/full6, with it on, learned more slowly than full4 and full5
-  // without it (greedy success with one target 74-77% against 78-82% at
-  // minutes 15-45, falls 13-20% against 8-13%; docs/learning.md).
+  // off: with it on, a full run learned more slowly than two without it
+  // (lower greedy success with one target, more falls; docs/learning.md).
   SetNetSpec actor{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true,
                    /*context_max=*/false};
   double preact_penalty = 1e-2;
@@ -95,7 +94,7 @@ struct PerObjectTd3Config {
   // scored by min(Q1, Q2), and the best candidate replaces the proposal; k*
   // is then the argmax of that score. Why: the Q-filter of behaviour cloning
   // finds the critic preferring a stored action to the policy's on 16-45% of
-  // a batch (runs/full7), so the actor lags its critic; the twin minimum keeps the search
+  // a batch, so the actor lags its critic; the twin minimum keeps the search
   // from picking one critic's spike. Costs one critic head pass per
   // candidate (the encoders run once). Deterministic (no random draws).
   // Off by default: it raised r3 on every set of weights tried, r6 only on

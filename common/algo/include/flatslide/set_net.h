@@ -11,7 +11,7 @@
 // "some other object is X" (another target not yet graspable, a neighbour
 // at the edge) at full strength whatever the count, and leaves k itself out
 // so the head can tell k's features from the others'. It is off in the
-// shipped agent: runs/full6 learned more slowly with it (docs/learning.md).
+// shipped agent: a full run learned more slowly with it (docs/learning.md).
 //
 // Batch layout (nn/types.h): one object per column. `x` holds the objects of
 // several states, state by state; `offsets` (size S + 1) says state s owns

@@ -24,7 +24,7 @@ namespace flatslide {
 // contacts, docs/simulation.md), for files that depend on the physics but
 // not only on the configuration: a demonstration file recorded under
 // another version is recorded again. 2: edge radius capped against
-// rolling, vertex table contacts (2026-12-15).
+// rolling, vertex table contacts.
 inline constexpr int kSimModelVersion = 2;
 
 // What happened when a primitive ran.

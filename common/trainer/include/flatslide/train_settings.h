@@ -33,7 +33,7 @@ std::string dump_train_settings(const TrainSettings& settings);
 
 // The settings file of an agent checkpoint (RUN/checkpoint): `explicit_path`
 // when not empty; else RUN/train.yaml when it exists (the trainer and the
-// learner write it beside their checkpoint; runs from before 2026-12-14 have
+// learner write it beside their checkpoint; runs of older builds have
 // none); else "" (the defaults).
 std::string checkpoint_train_settings_path(const std::string& checkpoint_dir,
                                            const std::string& explicit_path);
