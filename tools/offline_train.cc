@@ -96,7 +96,7 @@ int run(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   for (int64_t u = 1; u <= a.updates; ++u) {
     for (Transition& t : batch) t = demos[pick(rng)];
-    const UpdateStats stats = agent->update(batch, rng);
+    const UpdateStats stats = agent->update(batch, batch.size(), rng);
     const bool eval_due = u % a.eval_every == 0 || u == a.updates;
     if (u % kLogEvery == 0 || eval_due) {
       const double secs =

@@ -9,7 +9,7 @@ target_link_libraries(flatslide_sim_types INTERFACE flatslide_scene flatslide_ge
 
 # flatslide_sim: the MuJoCo 2.2 model, the pusher and the sliding primitive.
 add_library(flatslide_sim
-  src/mj_model.cc src/model_xml.cc src/simulator.cc src/sleep.cc src/primitive.cc src/table_guard.cc
+  src/mj_model.cc src/model_xml.cc src/simulator.cc src/sleep.cc src/primitive.cc src/slide_plan.cc src/table_guard.cc
   src/table_contacts.cc)
 target_include_directories(flatslide_sim PUBLIC include)
 target_link_libraries(flatslide_sim PUBLIC flatslide_sim_types flatslide_scene mujoco::mujoco

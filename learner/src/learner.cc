@@ -64,9 +64,9 @@ LearnerCore::LearnerCore(const AppConfig& app, const LearnerConfig& config,
 
 LearnerCore::~LearnerCore() = default;
 
-UpdateStats LearnerCore::train(const std::vector<Transition>& transitions) {
+UpdateStats LearnerCore::train(const std::vector<Transition>& transitions, size_t demo_rows) {
   Impl& s = *impl_;
-  s.last = s.agent->update(transitions, s.update_rng);
+  s.last = s.agent->update(transitions, demo_rows, s.update_rng);
   ++s.counters.updates;
   if (s.counters.updates % s.config.log_every_updates == 0) {
     s.metrics.update(s.counters, s.last);

@@ -115,7 +115,7 @@ struct LearnerProcess {
       replay = r.figures;
       note.clear();
       if (r.status == protocol::SampleStatus::kOk) {
-        core.train(r.transitions);
+        core.train(r.transitions, r.demo_count);
       } else {
         ++retries;
         not_before = Clock::now() + std::chrono::milliseconds(int(kRetryBackoff * 1000));

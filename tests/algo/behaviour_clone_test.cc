@@ -38,6 +38,15 @@ TEST(BehaviourCloneTest, OnlySamplesTheCriticRatesAboveThePolicyAreCloned) {
   EXPECT_NEAR(r.loss, alone.loss / 3, 1e-6);
 }
 
+TEST(BehaviourCloneTest, AnUnfilteredSampleIsClonedEvenWhereTheCriticPrefersThePolicy) {
+  CloneSample s{0.1f, 0.2f, 0.9f, -0.4f, -3.0f, -2.0f};
+  EXPECT_EQ(behaviour_clone({s}, 1.0).cloned, 0);
+  s.unfiltered = true;
+  const CloneResult r = behaviour_clone({s}, 1.0);
+  EXPECT_EQ(r.cloned, 1);
+  EXPECT_LT(r.grad[0].d_a_d, 0.0f);
+}
+
 TEST(BehaviourCloneTest, NoWeightOrNoSamplesIsNoTerm) {
   const CloneResult off = behaviour_clone({{0.5f, 0.5f, -0.5f, -0.5f, 1.0f, 0.0f}}, 0.0);
   EXPECT_EQ(off.loss, 0.0);

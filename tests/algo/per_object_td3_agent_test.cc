@@ -103,6 +103,36 @@ TEST(PerObjectTd3AgentTest, ActPicksOnlySlidableObjects) {
   }
 }
 
+// The veto leaves its objects out of the greedy choice and of epsilon's
+// draws, sees each object's own proposal, and leaves the choice over all
+// slidable objects when it vetoes every one.
+TEST(PerObjectTd3AgentTest, ActLeavesOutVetoedObjectsUnlessAllAreVetoed) {
+  PerObjectTd3Agent agent(kDim, PerObjectTd3Config{}, PrimitiveConfig{});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<float> u(-1, 1);
+  const int n = 4;
+  std::vector<float> x(n * kDim);
+  for (float& v : x) v = u(rng);
+  for (int j = 0; j < n; ++j) x[j * kDim + kFeatFell] = 0, x[j * kDim + kFeatReachRatio] = 0.5f;
+  const ActionChoice free = agent.act(x.data(), n, {}, rng);
+  ASSERT_GE(free.object, 0);
+  std::vector<std::pair<float, float>> seen(n);
+  const ActVeto best_out = [&](int k, float a_d, float a_theta) {
+    seen[k] = {a_d, a_theta};
+    return k == free.object;
+  };
+  const ActionChoice c = agent.act(x.data(), n, {}, rng, best_out);
+  EXPECT_NE(c.object, free.object);
+  EXPECT_TRUE(std::isnan(c.q[free.object]));
+  EXPECT_EQ(seen[free.object].first, free.a_d);  // the veto judged the proposal itself
+  EXPECT_EQ(seen[free.object].second, free.a_theta);
+  for (int trial = 0; trial < 20; ++trial) {
+    EXPECT_NE(agent.act(x.data(), n, {1.0, 0.0}, rng, best_out).object, free.object);
+  }
+  const ActionChoice all = agent.act(x.data(), n, {}, rng, [](int, float, float) { return true; });
+  EXPECT_EQ(all.object, free.object);
+}
+
 // min(Q1, Q2) of one object's action, one critic query at a time.
 float twin_min(PerObjectTd3Agent& agent, const std::vector<float>& x, int n, int k, float a_d,
                float a_theta) {

@@ -170,7 +170,7 @@ TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
   batch.resize(8);
   int published = 0;
   for (int i = 0; i < 9; ++i) {
-    learner.train(batch);
+    learner.train(batch, 0);
     if (learner.weights_due()) {
       learner.next_weights();
       ++published;
@@ -258,7 +258,7 @@ struct Pipeline {
       while (actor.take_episode(r)) learner.on_episode(r);
       replay.drain();
       const auto reply = replay.sample({0, ++request, 8});
-      if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions);
+      if (reply.status == protocol::SampleStatus::kOk) learner.train(reply.transitions, reply.demo_count);
       if (learner.weights_due()) {
         std::string error;
         EXPECT_TRUE(actor.set_weights(learner.next_weights(), &error)) << error;

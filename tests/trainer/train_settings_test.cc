@@ -38,6 +38,11 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.search_d = {0.05, 0.125};
   s.agent.search_theta = {0.3};
   s.agent.critic_displacement = true;
+  s.agent.veto_drag_m = 0.004;
+  s.agent.veto_graspable = true;
+  s.agent.margin_weight = 0.7;
+  s.agent.margin = 0.25;
+  s.agent.bc_demo_unfiltered = true;
   s.replay.n_step = 3;
   s.observation.ego_channels = {true, false, true, false, true};
   s.observation.ego_coverage = true;
@@ -75,6 +80,13 @@ TEST(TrainSettingsTest, SearchOffsetsMustBePositive) {
   const std::string e = error_of("agent:\n  search_d: [0.1, 0]\n");
   EXPECT_NE(e.find("t.yaml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("agent.search_d"), std::string::npos) << e;
+}
+
+TEST(TrainSettingsTest, VetoDragIsMetresUpToTenCentimetres) {
+  EXPECT_EQ(parse_train_settings("agent:\n  veto_drag_m: 0.005\n", "v.yaml").agent.veto_drag_m,
+            0.005);
+  const std::string e = error_of("agent:\n  veto_drag_m: 5\n");
+  EXPECT_NE(e.find("t.yaml:2: agent.veto_drag_m: 5 is out of range"), std::string::npos) << e;
 }
 
 TEST(TrainSettingsTest, MoreTargetsThanObjectsIsRejected) {

@@ -13,7 +13,7 @@ CloneResult behaviour_clone(const std::vector<CloneSample>& samples, double weig
   const float w = float(weight) / float(samples.size());
   for (size_t b = 0; b < samples.size(); ++b) {
     const CloneSample& s = samples[b];
-    if (!(s.q_stored > s.q_policy)) continue;
+    if (!s.unfiltered && !(s.q_stored > s.q_policy)) continue;
     ++r.cloned;
     const float e_d = s.a_d - s.stored_d;
     const float e_theta = kPi * (s.a_theta - s.stored_theta);

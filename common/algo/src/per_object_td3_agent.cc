@@ -22,6 +22,15 @@ std::vector<int> all_columns(int n) {
   for (int j = 0; j < n; ++j) q[j] = j;
   return q;
 }
+// The objects of `slidable` the veto keeps, or all of them when it keeps none.
+std::vector<int> without_vetoed(const std::vector<int>& slidable, const nn::Mat<float>& a,
+                                const ActVeto& veto) {
+  std::vector<int> kept;
+  for (int j : slidable) {
+    if (!veto(j, a(0, j), a(1, j))) kept.push_back(j);
+  }
+  return kept.empty() ? slidable : kept;
+}
 }  // namespace
 
 PerObjectTd3Agent::PerObjectTd3Agent(int object_dim, const PerObjectTd3Config& config, const PrimitiveConfig& bounds)
@@ -50,7 +59,7 @@ nn::Mat<float> PerObjectTd3Agent::squash(const nn::CRef<float>& u) { return u.ar
 
 
 ActionChoice PerObjectTd3Agent::act(const float* x, int n, const Exploration& explore,
-                            std::mt19937_64& rng) {
+                                    std::mt19937_64& rng, const ActVeto& veto) {
   ActionChoice c;
   if (n <= 0) return c;
   const Eigen::Map<const nn::Mat<float>> xs(x, object_dim_, n);
@@ -71,6 +80,7 @@ ActionChoice PerObjectTd3Agent::act(const float* x, int n, const Exploration& ex
   if (!config_.search_d.empty() || !config_.search_theta.empty()) {
     search_around(xs, offsets, slidable, a, score);
   }
+  if (veto) slidable = without_vetoed(slidable, a, veto);
   c.q.assign(n, std::numeric_limits<float>::quiet_NaN());
   for (int j : slidable) {
     c.q[j] = score[j];
@@ -176,22 +186,64 @@ void PerObjectTd3Agent::target_values(const AgentBatch& b, std::mt19937_64& rng,
   }
 }
 
+std::vector<MarginRow> PerObjectTd3Agent::add_margin_queries(const AgentBatch& b,
+                                                            nn::Mat<float>& actions) {
+  const int rows = std::min(b.demo_rows, b.size());
+  const int cols = b.offsets[rows];
+  const std::vector<int> offsets(b.offsets.begin(), b.offsets.begin() + rows + 1);
+  empty_.resize(0, cols);
+  const nn::Mat<float> a =
+      squash(actor_.forward(b.x.leftCols(cols), offsets, all_columns(cols), empty_));
+  std::vector<MarginRow> out;
+  std::vector<int> others;
+  for (int s = 0; s < rows; ++s) {
+    MarginRow row{s, static_cast<int>(query_.size()), 0};
+    for (int j = b.offsets[s]; j < b.offsets[s + 1]; ++j) {
+      if (j == b.executed[s] || !ObservationBuilder::slidable(b.x.col(j).data())) continue;
+      query_.push_back(j);
+      others.push_back(j);
+      ++row.others;
+    }
+    out.push_back(row);
+  }
+  const auto base = actions.cols();
+  actions.conservativeResize(kActionDim, base + static_cast<Eigen::Index>(others.size()));
+  for (size_t i = 0; i < others.size(); ++i) actions.col(base + i) = a.col(others[i]);
+  return out;
+}
+
 double PerObjectTd3Agent::critic_step(const AgentBatch& b, const std::vector<float>& y,
                               UpdateStats& stats) {
-  critic_in_.build(b.action, b.x, b.executed, extra_);
-  const Eigen::Map<const nn::Mat<float>> target(y.data(), 1, b.size());
+  const int size = b.size();
+  query_ = b.executed;
+  nn::Mat<float> actions = b.action;
+  std::vector<MarginRow> rows;
+  if (config_.margin_weight > 0 && b.demo_rows > 0) rows = add_margin_queries(b, actions);
+  critic_in_.build(actions, b.x, query_, extra_);
+  const Eigen::Map<const nn::Mat<float>> target(y.data(), 1, size);
   double loss = 0;
   SetNet* nets[2] = {&q1_, &q2_};
   SetNetAdam* opts[2] = {&critic1_opt_, &critic2_opt_};
+  nn::Mat<float> grad(1, query_.size());
   for (int i = 0; i < 2; ++i) {
     nets[i]->zero_grad();
-    const auto q = nets[i]->forward(b.x, b.offsets, b.executed, extra_);
+    const auto q = nets[i]->forward(b.x, b.offsets, query_, extra_);
+    const auto q_td = q.leftCols(size);
     if (i == 0) {
-      stats.q_mean = q.mean();
-      q_data_.assign(q.data(), q.data() + q.size());
+      stats.q_mean = q_td.mean();
+      q_data_.assign(q.data(), q.data() + size);
     }
-    loss += nn::mse_loss<float>(q, target, grad_);
-    nets[i]->backward(grad_);
+    loss += nn::mse_loss<float>(q_td, target, grad_);
+    grad.setZero();
+    grad.leftCols(size) = grad_;
+    if (!rows.empty()) {
+      const MarginResult m = large_margin(q.data(), static_cast<int>(q.size()), rows,
+                                          config_.margin, config_.margin_weight);
+      loss += m.loss;
+      for (size_t j = 0; j < m.grad.size(); ++j) grad(0, j) += m.grad[j];
+      if (i == 0) stats.margin_share = double(m.active) / rows.size();
+    }
+    nets[i]->backward(grad);
     const double norm = nn::clip_grad_norm(nets[i]->params(), config_.grad_clip);
     if (i == 0) stats.critic_grad_norm = norm;
     if (std::isfinite(norm)) opts[i]->step();
@@ -209,7 +261,8 @@ double PerObjectTd3Agent::clone_step(const AgentBatch& b, const nn::Mat<float>& 
   for (int s = 0; s < b.size(); ++s) {
     const int p = position_[b.executed[s]];
     if (p < 0) continue;  // the executed object is not slidable in s (no proposal)
-    samples.push_back({a(0, p), a(1, p), b.action(0, s), b.action(1, s), q_data_[s], q(0, p)});
+    samples.push_back({a(0, p), a(1, p), b.action(0, s), b.action(1, s), q_data_[s], q(0, p),
+                       config_.bc_demo_unfiltered && s < b.demo_rows});
     place.push_back(p);
   }
   const CloneResult r = behaviour_clone(samples, config_.bc_weight);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "flatslide/table_guard.h"
+#include "flatslide/slide_plan.h"
 #include "sim_impl.h"
 
 namespace flatslide {
@@ -63,13 +63,6 @@ const char* warning_text(int kind) {
 }
 
 bool finite(double v) { return std::isfinite(v); }
-
-std::string describe_reach(Vec2 p, double dist, double usable) {
-  std::ostringstream os;
-  os << "press point (" << p.x << ", " << p.y << ") m is " << dist
-     << " m from the robot base, beyond the usable reach " << usable << " m";
-  return os.str();
-}
 
 }  // namespace
 
@@ -140,78 +133,28 @@ static void run_phases(Simulator::Impl& s, Vec2 start, Vec2 dir, double top,
                     s.warning_count(mjWARN_BADQPOS) > before[mjWARN_BADQPOS];
 }
 
-// Bounds the distance and clips it so the whole path stays in reach (and,
-// with the table guard, on the table).
+// The pad's path as plan_drag (slide_plan.h) plans it, copied into `report`.
 // Returns false (with the reason) when the start itself is out of reach.
-static bool plan_path(const Simulator::Impl& s, Vec2 start, double distance, double angle,
-                      PrimitiveReport& report) {
-  const WorkspaceConfig& w = s.config.workspace;
-  const PrimitiveConfig& pc = s.config.primitive;
-  const Vec2 rel = start - w.robot_base;
-  const double usable = w.usable_reach();
-  if (norm(rel) > usable) {
-    report.rejected_reason = describe_reach(start, norm(rel), usable);
+static bool plan_path(const Simulator::Impl& s, int mover, Vec2 start, double distance,
+                      double angle, PrimitiveReport& report) {
+  std::vector<ObjectState> states(s.scene.objects.size());
+  for (size_t i = 0; i < states.size(); ++i) {
+    states[i] = s.object_state(static_cast<int>(i));
+    states[i].fell = states[i].fell || s.frozen[i];
+  }
+  const SlidePlan plan = plan_drag(s.scene, states, s.config.workspace, s.config.primitive,
+                                   mover, start, distance, angle);
+  if (!plan.ok) {
+    report.rejected_reason = plan.rejected_reason;
     return false;
   }
-  const Vec2 dir{std::cos(angle), std::sin(angle)};
-  double d = std::clamp(distance, pc.d_min, pc.d_max);
-  // Largest t with |rel + t dir| <= usable.
-  const double b = dot(rel, dir);
-  const double t_max = -b + std::sqrt(std::max(0.0, b * b - dot(rel, rel) + usable * usable));
-  if (d > t_max) {
-    d = t_max;
-    report.clipped = true;
-  }
-  if (pc.keep_on_table) {
-    const double t_table = table_room(s.scene.table.rect(), pc.edge_margin, start, dir);
-    if (d > t_table) {
-      d = t_table;
-      report.clipped = true;
-      report.table_clipped = true;
-    }
-  }
-  report.executed_distance = d;
-  report.path_start = start;
-  report.path_end = start + d * dir;
+  report.executed_distance = plan.distance;
+  report.clipped = plan.clipped;
+  report.table_clipped = plan.table_clipped;
+  report.shove_clipped = plan.shove_clipped;
+  report.path_start = plan.start;
+  report.path_end = plan.end;
   return true;
-}
-
-// m: footprints this close count as touching in the shove model.
-constexpr double kShoveSlack = 0.002;
-// m: a drag overlapping an object across its direction by less only grazes
-// it (deflects it sideways) in the shove model. 1 cm: with this constant
-// set to 0 / 0.01 / 0.02 m by hand (`build/tools/evaluate --config F
-// --suites c9,c6 --episodes 50`, F the shove guard on) the scripted expert
-// took 8.90 / 8.20 / 8.04 actions on c9 and 4.80 / 4.44 / 3.96 on c6, and
-// a trained agent scored the same at 0 and 0.01.
-constexpr double kShoveMinOverlap = 0.01;
-
-// With PrimitiveConfig::guard_shoved, shortens the planned drag of object
-// `mover` so that no object the shove model (flatslide/table_guard.h) moves
-// ends with its centroid within edge_margin of an edge it approaches.
-static void guard_shoved(const Simulator::Impl& s, int mover, Vec2 dir, PrimitiveReport& report) {
-  const PrimitiveConfig& pc = s.config.primitive;
-  if (!pc.keep_on_table || !pc.guard_shoved) return;
-  // The mover first, then every other object still on the table.
-  std::vector<Polygon> footprints;
-  std::vector<Vec2> centroids;
-  const auto add = [&](int i) {
-    footprints.push_back(s.current_footprint(i));
-    const Pose2 p = s.object_state(i).pose;  // centroid, table frame
-    centroids.push_back({p.x, p.y});
-  };
-  add(mover);
-  for (int i = 0; i < static_cast<int>(s.scene.objects.size()); ++i) {
-    if (i != mover && !s.frozen[i] && !s.object_state(i).fell) add(i);
-  }
-  const double d = guarded_distance(footprints, centroids, /*mover=*/0, dir,
-                                    report.executed_distance, s.scene.table.rect(),
-                                    pc.edge_margin, kShoveSlack, kShoveMinOverlap);
-  if (d < report.executed_distance) {
-    report.executed_distance = d;
-    report.path_end = report.path_start + d * dir;
-    report.clipped = report.table_clipped = report.shove_clipped = true;
-  }
 }
 
 PrimitiveReport Simulator::slide(const SlideAction& a) {
@@ -230,10 +173,11 @@ PrimitiveReport Simulator::slide(const SlideAction& a) {
     report.rejected_reason = "object " + std::to_string(a.object) + " has fallen";
     return report;
   }
-  if (!plan_path(s, {st.pose.x, st.pose.y}, a.distance, a.angle, report)) return report;
+  if (!plan_path(s, a.object, {st.pose.x, st.pose.y}, a.distance, a.angle, report)) {
+    return report;
+  }
   report.pressed_object = a.object;
   const Vec2 dir{std::cos(a.angle), std::sin(a.angle)};
-  guard_shoved(s, a.object, dir, report);
   run_phases(s, report.path_start, dir, st.z + s.slots[a.object].half_thickness, report);
   report.executed = true;
   return report;
@@ -246,9 +190,9 @@ PrimitiveReport Simulator::press_and_drag(const PressAction& a) {
     report.rejected_reason = "non-finite press point, distance or angle";
     return report;
   }
-  if (!plan_path(s, a.point, a.distance, a.angle, report)) return report;
   // The pad lands on the highest object top under the point, else the table.
   double top = 0;
+  int under = -1;
   for (int i = 0; i < object_count(); ++i) {
     if (s.frozen[i]) continue;
     const ObjectState st = s.object_state(i);
@@ -256,11 +200,12 @@ PrimitiveReport Simulator::press_and_drag(const PressAction& a) {
     const double obj_top = st.z + s.slots[i].half_thickness;
     if (inner_clearance_convex(poly, a.point) >= 0 && obj_top > top) {
       top = obj_top;
-      report.pressed_object = i;
+      under = i;
     }
   }
+  if (!plan_path(s, under, a.point, a.distance, a.angle, report)) return report;
+  report.pressed_object = under;
   const Vec2 dir{std::cos(a.angle), std::sin(a.angle)};
-  if (report.pressed_object >= 0) guard_shoved(s, report.pressed_object, dir, report);
   run_phases(s, report.path_start, dir, top, report);
   report.executed = true;
   return report;

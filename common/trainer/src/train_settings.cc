@@ -134,6 +134,11 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   read_offsets(r, "search_d", a.search_d);
   read_offsets(r, "search_theta", a.search_theta);
   r.read("critic_displacement", a.critic_displacement);
+  r.read("veto_drag_m", a.veto_drag_m, closed(0, 0.1));
+  r.read("veto_graspable", a.veto_graspable);
+  r.read("margin_weight", a.margin_weight, closed(0, 100));
+  r.read("margin", a.margin, closed(0, 100));
+  r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
   r.finish();
 }
 
@@ -279,7 +284,11 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  target_noise_clip: " << d(a.target_noise_clip) << "\n  grad_clip: " << d(a.grad_clip)
     << "\n  seed: " << a.seed << "\n  search_d: " << offsets_text(a.search_d)
     << "\n  search_theta: " << offsets_text(a.search_theta)
-    << "\n  critic_displacement: " << (a.critic_displacement ? "true" : "false") << "\n";
+    << "\n  critic_displacement: " << (a.critic_displacement ? "true" : "false")
+    << "\n  veto_drag_m: " << d(a.veto_drag_m)
+    << "\n  veto_graspable: " << (a.veto_graspable ? "true" : "false")
+    << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
+    << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions
     << "\n  capacity_bytes: " << r.capacity_bytes << "\n  demo_fraction: " << d(r.demo_fraction)
     << "\n  n_step: " << r.n_step << "\n  gamma: " << d(r.gamma) << "\n";

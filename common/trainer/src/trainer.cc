@@ -177,8 +177,8 @@ void InProcessTrainer::Impl::learn() {
   if (!buffer.can_sample(1) || !sampler.can_sample(b)) return;
   updates_due += tc.updates_per_step;
   while (updates_due >= 1 && sampler.can_sample(b)) {
-    sampler.sample(b, sample);
-    last = agent->update(sample, update_rng);
+    const BatchSplit split = sampler.sample(b, sample);
+    last = agent->update(sample, split.demo, update_rng);
     ++updates;
     updates_due -= 1;
     if (tc.log_every_updates > 0 && updates % tc.log_every_updates == 0) {

@@ -69,8 +69,9 @@ class LearnerCore {
               std::unique_ptr<Agent> agent, const std::filesystem::path& out_dir);
   ~LearnerCore();
 
-  // One update from a replay batch.
-  UpdateStats train(const std::vector<Transition>& batch);
+  // One update from a replay batch whose first demo_rows rows came from B_d
+  // (SampleReply::demo_count).
+  UpdateStats train(const std::vector<Transition>& batch, size_t demo_rows);
   bool weights_due() const;
   // The next weights packet (version + 1).
   protocol::WeightsPacket next_weights();

@@ -77,6 +77,14 @@ class Agent {
   virtual std::optional<AgentAction> random_action(const SlideEnv& env, std::mt19937_64& rng);
   // One learner update on sampled transitions (slide or press ones).
   virtual UpdateStats update(const std::vector<Transition>& batch, std::mt19937_64& rng) = 0;
+  // The same, told that the first demo_rows rows of batch came from the demo
+  // buffer B_d (MixedSampler's order), for losses on demonstrations alone
+  // (PerObjectTd3Config::margin_weight). Agents without one ignore it.
+  virtual UpdateStats update(const std::vector<Transition>& batch, size_t demo_rows,
+                             std::mt19937_64& rng) {
+    (void)demo_rows;
+    return update(batch, rng);
+  }
   // Networks, targets, optimizer states and the update count into `dir`
   // (created); load() throws std::runtime_error / nn::WeightsError naming
   // the file when anything does not match (load into a fresh agent).

@@ -38,10 +38,12 @@
 // targets follow by Polyak averaging (tau). Gradients clipped by global norm.
 #pragma once
 
+#include <functional>
 #include <random>
 #include <vector>
 
 #include "flatslide/critic_input.h"
+#include "flatslide/large_margin.h"
 #include "flatslide/nn/optim.h"
 #include "flatslide/set_net.h"
 #include "flatslide/sim_config.h"
@@ -59,6 +61,7 @@ struct AgentBatch {
   nn::Mat<float> action;          // 2 x B: executed (a_d, a_theta)
   std::vector<float> reward;      // B
   std::vector<float> discount;    // B: gamma^n, 0 when terminal
+  int demo_rows = 0;              // the first demo_rows states are demonstrations (B_d)
   int size() const { return static_cast<int>(reward.size()); }
 };
 
@@ -75,6 +78,10 @@ struct PerObjectTd3Config {
                    /*context_max=*/false};
   double preact_penalty = 1e-2;
   double bc_weight = 1.0;        // Q-filtered behaviour cloning (above); 0 = off
+  // Demonstration rows (AgentBatch::demo_rows) are cloned without the Q
+  // filter (ours; false = every row filtered). Why: the filter trusts a
+  // critic whose error is as large as the differences it filters on.
+  bool bc_demo_unfiltered = false;
   SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true,
                     /*context_max=*/false};
   double actor_lr = 3e-4;
@@ -104,7 +111,31 @@ struct PerObjectTd3Config {
   // The critics also see the slide's displacement and the slid object's
   // edge margins after it (critic_input.h); off = the paper's (a_d, theta).
   bool critic_displacement = false;
+  // Act-time vetoes (ours, beyond the paper; 0 / false = the paper's choice
+  // of k over every slidable object): k* leaves out an object whose
+  // proposed slide the primitive would cut below veto_drag_m (m, its planned
+  // drag, slide_plan.h: a guard stops it at once), and with
+  // veto_graspable a target already graspable. When every slidable object
+  // is vetoed, the choice is over all of them. Why: in the step-limit
+  // episodes at nine objects (tools/step_tally) most steps made no progress,
+  // a fifth were drags under 3 mm and a seventh slid a graspable target.
+  double veto_drag_m = 0;
+  bool veto_graspable = false;
+  // Large-margin loss on the choice of object for demonstration rows (ours
+  // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
+  // margin_weight * mean over the batch's demonstration rows of
+  // max(0, max_{k != k_E} Q(s, o^k, pi(s, o^k)) + margin - Q(s, o^{k_E}, a_E)).
+  // 0 = off. Why: the TD loss never compares the objects of one state, and
+  // the critic alone chooses k (no loss elsewhere says which object the
+  // expert slid); trained on the demonstrations alone, the agent reached
+  // r9 65% and c9 35% with it against 20% and 0% without (docs/learning.md).
+  double margin_weight = 1.0;
+  double margin = 0.5;           // Q units (a step costs -1)
 };
+
+// Whether acting should leave out object k with the proposal (a_d, a_theta)
+// (PerObjectTd3Config::veto_drag_m); empty = no veto.
+using ActVeto = std::function<bool(int object, float a_d, float a_theta)>;
 
 // Exploration (Algorithm 1 line 25 decays both).
 struct Exploration {
@@ -115,7 +146,7 @@ struct Exploration {
 struct ActionChoice {
   int object = -1;          // -1: nothing slidable
   float a_d = 0, a_theta = 0;
-  std::vector<float> q;     // Q1 of every object's proposal (NaN if not slidable)
+  std::vector<float> q;     // Q1 of every object's proposal (NaN: not slidable or vetoed)
 };
 
 struct UpdateStats {
@@ -125,6 +156,7 @@ struct UpdateStats {
   double target_mean = 0;
   double critic_grad_norm = 0;
   double bc_share = 0;      // share of the last actor update's samples cloned
+  double margin_share = 0;  // share of the demonstration rows whose margin hinge is active (Q1)
   bool actor_updated = false;
 };
 
@@ -133,7 +165,9 @@ class PerObjectTd3Agent {
   PerObjectTd3Agent(int object_dim, const PerObjectTd3Config& config, const PrimitiveConfig& bounds);
 
   // x: object_dim x n columns of one state (observation.h).
-  ActionChoice act(const float* x, int n, const Exploration& explore, std::mt19937_64& rng);
+  // `veto`: objects acting leaves out (ActVeto), given their proposals.
+  ActionChoice act(const float* x, int n, const Exploration& explore, std::mt19937_64& rng,
+                   const ActVeto& veto = {});
   UpdateStats update(const AgentBatch& batch, std::mt19937_64& rng);
 
   SlideAction to_slide(const ActionChoice& choice) const;
@@ -141,6 +175,7 @@ class PerObjectTd3Agent {
   void encode(double distance, double angle, float& a_d, float& a_theta) const;
 
   int64_t updates() const { return updates_; }
+  const PerObjectTd3Config& config() const { return config_; }
 
   // Checkpoint: every network (online and target) and optimizer state into
   // `dir` (created), plus the update count. load() throws nn::WeightsError
@@ -158,6 +193,9 @@ class PerObjectTd3Agent {
   static nn::Mat<float> squash(const nn::CRef<float>& u);
   void target_values(const AgentBatch& b, std::mt19937_64& rng, std::vector<float>& y);
   double critic_step(const AgentBatch& b, const std::vector<float>& y, UpdateStats& stats);
+  // For the margin loss: appends the other slidable objects of each
+  // demonstration row to query_ and their proposals pi(s, o^k) to `actions`.
+  std::vector<MarginRow> add_margin_queries(const AgentBatch& b, nn::Mat<float>& actions);
   double actor_step(const AgentBatch& b, UpdateStats& stats);
   // Adds the Q-filtered behaviour-cloning term's gradient (w.r.t. a) to
   // d_a for the executed objects; returns the term's loss.

@@ -5,6 +5,8 @@
 // PerObjectTd3Agent::save's (unchanged layout).
 #pragma once
 
+#include <algorithm>
+
 #include "flatslide/agent.h"
 #include "flatslide/batch_builder.h"
 
@@ -22,7 +24,12 @@ class PerObjectTd3Learner : public Agent {
   AgentAction act(const SlideEnv& env, const Exploration& explore,
                   std::mt19937_64& rng) override;
   UpdateStats update(const std::vector<Transition>& batch, std::mt19937_64& rng) override {
+    return update(batch, 0, rng);
+  }
+  UpdateStats update(const std::vector<Transition>& batch, size_t demo_rows,
+                     std::mt19937_64& rng) override {
     builder_.build(batch, batch_);
+    batch_.demo_rows = static_cast<int>(std::min(demo_rows, batch.size()));
     return agent_.update(batch_, rng);
   }
   void save(const std::filesystem::path& dir) override { agent_.save(dir); }
