@@ -6,6 +6,7 @@
 // observations counted inside its update (each agent builds its own batch).
 //
 // Usage: learner_bench --help
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -90,7 +91,7 @@ int run_agent(Algorithm algo, int updates, int batch) {
   return 0;
 }
 
-int run(int updates, int batch, bool context_max) {
+int run(int updates, int batch, bool context_max, double margin_weight, int demo_rows) {
   const AppConfig app = load_app_config(default_app_config_path());
   ReplayConfig rc;
   rc.samples_per_insert = 0;
@@ -100,6 +101,7 @@ int run(int updates, int batch, bool context_max) {
   ObservationBuilder obs(ObservationConfig{}, app.sim.workspace, app.task);
   PerObjectTd3Config oc;
   oc.actor.context_max = oc.critic.context_max = context_max;
+  oc.margin_weight = margin_weight;
   PerObjectTd3Agent agent(obs.object_dim(), oc, app.sim.primitive);
   BatchBuilder builder(obs, agent);
   std::vector<Transition> sample;
@@ -111,6 +113,7 @@ int run(int updates, int batch, bool context_max) {
     buffer.sample(batch, sample);
     const double t1 = cpu_seconds();
     builder.build(sample, b);
+    b.demo_rows = std::min(demo_rows, batch);  // as if the first rows came from B_d
     const double t2 = cpu_seconds();
     agent.update(b, rng);
     const double t3 = cpu_seconds();
@@ -128,8 +131,9 @@ int run(int updates, int batch, bool context_max) {
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
   const double per_update = (t_sample + t_build + t_update) / updates;
-  std::printf("batch %d, %d updates, object_dim %d, context %s, buffer %zu transitions\n", batch,
-              updates, obs.object_dim(), context_max ? "mean+max" : "mean", buffer.size());
+  std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
+              "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
+              obs.object_dim(), context_max ? "mean+max" : "mean", margin_weight, buffer.size());
   std::printf("per update: sample %.2f ms, observations %.2f ms, TD3 update %.2f ms CPU\n",
               1e3 * t_sample / updates, 1e3 * t_build / updates, 1e3 * t_update / updates);
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
@@ -143,6 +147,8 @@ struct Options {
   int batch = TrainerConfig{}.batch_size;
   std::string algo = "ours";
   bool context_max = PerObjectTd3Config{}.actor.context_max;
+  double margin_weight = PerObjectTd3Config{}.margin_weight;
+  int demo_rows = -1;  // -1: the replay's default share of the batch
 };
 
 constexpr const char* kDescription =
@@ -155,6 +161,11 @@ void declare(cli::Parser& p, Options& o) {
   p.option("--algo", o.algo, "NAME", "the agent").one_of(cli::split_list(kAlgorithmNames));
   p.option("--context-max", o.context_max, "0|1",
            "ours with (1) or without (0) the max over the other objects");
+  p.option("--margin-weight", o.margin_weight, "W", "ours: the large-margin loss's weight (0 = off)")
+      .min(0);
+  p.option("--demo-rows", o.demo_rows, "N",
+           "ours: rows of each batch counted as demonstrations (-1: demo_fraction of the batch)")
+      .min(-1);
 }
 
 }  // namespace
@@ -167,7 +178,12 @@ int main(int argc, char** argv) {
   declare(p, o);
   return cli::run_main(p, argc, argv, [&] {
     const Algorithm algo = *parse_algorithm(o.algo);  // --algo's choices are its names
-    if (algo == Algorithm::kPerObjectTd3) return run(o.updates, o.batch, o.context_max);
+    const int demo_rows = o.demo_rows >= 0
+                              ? o.demo_rows
+                              : static_cast<int>(ReplayConfig{}.demo_fraction * o.batch);
+    if (algo == Algorithm::kPerObjectTd3) {
+      return run(o.updates, o.batch, o.context_max, o.margin_weight, demo_rows);
+    }
     return run_agent(algo, o.updates, o.batch);
   });
 }
