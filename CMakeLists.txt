@@ -66,7 +66,7 @@ set(components
     idl common/geometry common/cli common/fsutil common/scene common/config common/task common/sim
     common/masks common/nn common/env common/scenegen common/render common/expert
     common/replay common/recorder common/algo common/trainer common/curriculum common/protocol common/transport
-    common/weights common/process actor replay learner evaluator cluster tools bench)
+    common/weights common/process actor replay learner evaluator cluster robot_bridge tools bench)
 if(FLATSLIDE_ONLY)
   set(components ${FLATSLIDE_ONLY})
 endif()
