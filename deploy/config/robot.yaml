@@ -24,6 +24,8 @@ limits:                        # checked before every command; a command breakin
   max_accel: 1.2               # m/s^2, tool acceleration cap
   max_press_depth: 0.008       # m, deepest press below the slid object's top
   reach: 0.48                  # m, farthest tool point from the base's z axis
+  state_timeout: 0.1           # s, the watchdog stops the arm when the state stream is silent this long
+  max_deviation: 0.01          # m, ... or when the actual tool strays this far from its move
 host: "192.168.1.10"           # the UR controller
 script_port: 30002             # secondary interface: URScript in
 state_port: 30003              # real-time interface: state out (125 Hz on CB3)

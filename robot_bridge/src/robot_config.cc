@@ -61,6 +61,8 @@ void read_limits(const YamlNode& node, SafetyLimits& l) {
   r.read("max_accel", l.max_accel, open_closed(0, 150));
   r.read("max_press_depth", l.max_press_depth, closed(0, 0.05));
   r.read("reach", l.reach, open_closed(0, 1));
+  r.read("state_timeout", l.state_timeout, closed(0.01, 2));
+  r.read("max_deviation", l.max_deviation, closed(0.001, 0.1));
   r.finish();
 }
 

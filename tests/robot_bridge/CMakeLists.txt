@@ -1,2 +1,2 @@
-flatslide_test(robot_bridge_test SOURCES robot_config_test.cc urscript_test.cc
+flatslide_test(robot_bridge_test SOURCES robot_config_test.cc urscript_test.cc ur_state_test.cc
   LIBS flatslide_robot_bridge flatslide_scenegen)

@@ -46,6 +46,10 @@ struct SafetyLimits {
   double max_accel = 1.2;       // m/s^2, tool acceleration cap
   double max_press_depth = 0.008;  // m, deepest commanded press below an object's top
   double reach = 0.48;          // m, farthest tool position from the base's z axis (x, y)
+  // Watchdog (motion_watchdog.h): stop the arm when the state stream is
+  // silent this long, or the actual tool strays this far from its move.
+  double state_timeout = 0.1;   // s (the stream runs at 125 Hz: 12 packets)
+  double max_deviation = 0.01;  // m
 };
 
 struct RobotConfig {
