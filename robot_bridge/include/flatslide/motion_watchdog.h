@@ -37,6 +37,8 @@ class MotionWatchdog {
 
   bool latched() const { return latched_; }
   const std::string& reason() const { return reason_; }  // why it latched
+  // The caller's own stop (e.g. a move that never arrived): latches.
+  void trip(std::string why) { latch(WatchdogVerdict::kStopArm, std::move(why)); }
   void reset();  // the operator's reset: motion allowed again
 
  private:

@@ -23,4 +23,10 @@ struct UrProgram {
 
 UrProgram urscript_for(const ToolPath& path, const RobotConfig& config);
 
+// The movel line of one move ("  movel(p[...], a=A, v=V)\n"), unchecked:
+// for paths check_path passed.
+std::string movel_line(const ToolMove& m, const RobotConfig& config);
+// A one-move program of a checked path (motion_executor.h sends these).
+std::string move_program(const ToolMove& m, const RobotConfig& config);
+
 }  // namespace flatslide
