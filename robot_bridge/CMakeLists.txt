@@ -1,7 +1,8 @@
 # flatslide_robot_bridge: the real-robot bridge (issue 22). So far the
 # motion side: robot.yaml, a slide as a tool path, the safety check, URScript.
 add_library(flatslide_robot_bridge src/robot_config.cc src/tool_path.cc src/motion_safety.cc
-  src/urscript.cc src/ur_state.cc src/motion_watchdog.cc src/ur_link.cc src/motion_executor.cc)
+  src/urscript.cc src/ur_state.cc src/motion_watchdog.cc src/ur_link.cc src/motion_executor.cc
+  src/object_catalogue.cc)
 target_include_directories(flatslide_robot_bridge PUBLIC include)
 target_link_libraries(flatslide_robot_bridge PUBLIC flatslide_sim flatslide_config
   PRIVATE flatslide_warnings)

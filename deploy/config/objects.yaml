@@ -1,0 +1,12 @@
+# The lab's objects for the robot bridge (flatslide/object_catalogue.h): one
+# tag36h11 AprilTag on each object's top, and the table's own tags. Sizes in
+# metres, as the simulator's shapes (shape names: docs/config.md, "Scene
+# files"). An example set; measure and list your own objects.
+table_tags: [0, 1, 2, 3]     # ids fixed at the table points of robot.yaml (at least 4)
+objects:
+  - {tag: 10, name: "blue book", shape: rectangle, size_a: 0.08, size_b: 0.06, thickness: 0.015, target: true}
+  - {tag: 11, name: "grey board", shape: rectangle, size_a: 0.07, size_b: 0.05, thickness: 0.012}
+  - {tag: 12, name: "white plate", shape: disc, size_a: 0.07, size_b: 0.07, thickness: 0.012, target: true}
+  - {tag: 13, name: "wooden triangle", shape: triangle_equilateral, size_a: 0.07, size_b: 0.07, thickness: 0.015}
+  - {tag: 14, name: "coaster", shape: hexagon, size_a: 0.06, size_b: 0.06, thickness: 0.01,
+     tag_in_body: {x: 0.0, y: 0.0, yaw: 0.0}}
