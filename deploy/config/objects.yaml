@@ -2,7 +2,11 @@
 # tag36h11 AprilTag on each object's top, and the table's own tags. Sizes in
 # metres, as the simulator's shapes (shape names: docs/config.md, "Scene
 # files"). An example set; measure and list your own objects.
-table_tags: [0, 1, 2, 3]     # ids fixed at the table points of robot.yaml (at least 4)
+table_tags:                  # tags fixed on the table, their centres in the table frame (m); at least 4
+  - {id: 0, x: -0.23, y: -0.19}
+  - {id: 1, x: 0.23, y: -0.19}
+  - {id: 2, x: 0.23, y: 0.19}
+  - {id: 3, x: -0.23, y: 0.19}
 objects:
   - {tag: 10, name: "blue book", shape: rectangle, size_a: 0.08, size_b: 0.06, thickness: 0.015, target: true}
   - {tag: 11, name: "grey board", shape: rectangle, size_a: 0.07, size_b: 0.05, thickness: 0.012}

@@ -50,9 +50,14 @@ ObjectCatalogue parse_catalogue(const std::string& text, const std::string& name
   std::set<int> used;
   if (auto n = r.get("table_tags")) {
     for_each_element(*n, [&](const YamlNode& e) {
-      const int id = static_cast<int>(read_int(e, 0, 586));
-      if (!used.insert(id).second) e.fail("tag " + std::to_string(id) + " is used twice");
-      c.table_tags.push_back(id);
+      MapReader t(e);
+      TableTag tag;
+      tag.id = static_cast<int>(read_int(t.require("id"), 0, 586));
+      tag.at.x = read_double(t.require("x"), closed(-2, 2));  // m, table frame
+      tag.at.y = read_double(t.require("y"), closed(-2, 2));
+      t.finish();
+      if (!used.insert(tag.id).second) e.fail("tag " + std::to_string(tag.id) + " is used twice");
+      c.table_tags.push_back(tag);
     });
   }
   for_each_element(r.require("objects"), [&](const YamlNode& e) {
@@ -75,7 +80,8 @@ PerceivedScene assemble_scene(const std::vector<TagSighting>& seen,
   out.scene.table = table;
   std::map<int, int> count;
   for (const TagSighting& t : seen) ++count[t.id];
-  const std::set<int> table_tags(catalogue.table_tags.begin(), catalogue.table_tags.end());
+  std::set<int> table_tags;
+  for (const TableTag& t : catalogue.table_tags) table_tags.insert(t.id);
   for (const auto& [id, n] : count) {
     const bool known = table_tags.count(id) > 0 ||
                        std::any_of(catalogue.objects.begin(), catalogue.objects.end(),

@@ -12,7 +12,7 @@
 namespace flatslide {
 namespace {
 
-const char* kTwo = R"(table_tags: [0, 1, 2, 3]
+const char* kTwo = R"(table_tags: [{id: 0, x: -0.23, y: -0.19}, {id: 1, x: 0.23, y: -0.19}, {id: 2, x: 0.23, y: 0.19}, {id: 3, x: -0.23, y: 0.19}]
 objects:
   - {tag: 10, name: book, shape: rectangle, size_a: 0.08, size_b: 0.06, thickness: 0.015, target: true}
   - {tag: 11, name: board, shape: rectangle, size_a: 0.07, size_b: 0.05, thickness: 0.012,
@@ -36,15 +36,15 @@ TEST(ObjectCatalogueTest, TheShippedExampleLoads) {
 }
 
 TEST(ObjectCatalogueTest, BadEntriesNameFileLineAndWhat) {
-  EXPECT_NE(error_of("table_tags: [0, 1, 2, 10]\nobjects:\n  - {tag: 10, shape: disc, size_a: 0.05, "
+  EXPECT_NE(error_of("table_tags: [{id: 0, x: 0, y: 0}, {id: 1, x: 0, y: 0}, {id: 2, x: 0, y: 0}, {id: 10, x: 0, y: 0}]\nobjects:\n  - {tag: 10, shape: disc, size_a: 0.05, "
                      "size_b: 0.05, thickness: 0.01}\n").find("tag 10 is used twice"),
             std::string::npos);
-  const std::string e = error_of("table_tags: [0, 1, 2, 3]\nobjects:\n  - {tag: 10, shape: squre, "
+  const std::string e = error_of("objects:\n  - {tag: 10, shape: squre, "
                                  "size_a: 0.05, size_b: 0.05, thickness: 0.01}\n");
-  EXPECT_NE(e.find("o.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("o.yaml:2"), std::string::npos) << e;
   EXPECT_NE(e.find("squre"), std::string::npos) << e;
-  EXPECT_NE(error_of("table_tags: [0, 1, 2]\nobjects: []\n").find("at least 4"), std::string::npos);
-  EXPECT_NE(error_of("table_tags: [0, 1, 2, 3]\nobjects:\n  - {shape: disc, size_a: 0.05, "
+  EXPECT_NE(error_of("table_tags: [{id: 0, x: 0, y: 0}]\nobjects: []\n").find("at least 4"), std::string::npos);
+  EXPECT_NE(error_of("objects:\n  - {shape: disc, size_a: 0.05, "
                      "size_b: 0.05, thickness: 0.01}\n").find("tag"), std::string::npos);
 }
 

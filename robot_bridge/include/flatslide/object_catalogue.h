@@ -26,9 +26,15 @@ struct CatalogueObject {
   Pose2 tag_in_body;
 };
 
+// A tag fixed on the table at a known point (its centre, table frame, m).
+struct TableTag {
+  int id = 0;
+  Vec2 at;
+};
+
 struct ObjectCatalogue {
   std::vector<CatalogueObject> objects;
-  std::vector<int> table_tags;  // ids fixed on the table (the homography's)
+  std::vector<TableTag> table_tags;  // at least 4: the homography's points
 };
 
 // Throws ConfigError ("file:line: key: what"): unknown keys, bad shapes,
