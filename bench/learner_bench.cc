@@ -21,6 +21,7 @@
 #include "flatslide/replay_buffer.h"
 #include "flatslide/rollout.h"
 #include "flatslide/scenegen.h"
+#include "flatslide/slide_plan.h"
 #include "flatslide/trainer.h"
 
 namespace flatslide {
@@ -45,6 +46,25 @@ void fill(ReplayBuffer& buffer, const AppConfig& app, int episodes) {
     for (Transition& t : recorder.transitions()) buffer.insert(std::move(t));
     recorder.clear_output();
   }
+}
+
+// us per plan_drag (slide_plan.h) of one object of env's 9-object scene, at
+// proposals spread over d and theta: what predicting a drag's guard costs.
+double plan_drag_us(const SlideEnv& env, const AppConfig& app) {
+  const int n = static_cast<int>(env.states().size());
+  const int rounds = 200;
+  double sink = 0;
+  const double t0 = cpu_seconds();
+  for (int r = 0; r < rounds; ++r) {
+    for (int k = 0; k < n; ++k) {
+      const Pose2& p = env.states()[k].pose;
+      const double angle = -3.1 + 6.2 * ((r * n + k) % 37) / 36.0;
+      sink += plan_drag(env.scene(), env.states(), app.sim.workspace, app.sim.primitive, k,
+                        {p.x, p.y}, 0.01 + 0.14 * (r % 5) / 4.0, angle).distance;
+    }
+  }
+  const double us = 1e6 * (cpu_seconds() - t0) / (rounds * n);
+  return sink >= 0 ? us : -us;  // keeps the loop from being optimised away
 }
 
 // A baseline through the Agent interface (observations inside update()).
@@ -130,6 +150,7 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   const double a0 = cpu_seconds();
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
+  const double plan_us = plan_drag_us(env, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -137,8 +158,11 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("per update: sample %.2f ms, observations %.2f ms, TD3 update %.2f ms CPU\n",
               1e3 * t_sample / updates, 1e3 * t_build / updates, 1e3 * t_update / updates);
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
-  std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f}\n",
-              1.0 / per_update, batch / per_update, infer_us);
+  std::printf("drag plan (reach, table and shove guards) of one of 9 objects: %.2f us CPU\n",
+              plan_us);
+  std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
+              "\"plan_drag_us_n9\": %.2f}\n",
+              1.0 / per_update, batch / per_update, infer_us, plan_us);
   return 0;
 }
 
