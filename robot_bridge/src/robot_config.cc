@@ -10,22 +10,22 @@ namespace flatslide {
 
 namespace {
 
-void read_triple(MapReader& r, std::string_view key, std::array<double, 3>& field,
-                 const Range& range) {
-  const std::optional<YamlNode> n = r.get(key);
-  if (!n) return;
-  if (list_size(*n) != 3) n->fail("expected a list of 3 numbers");
+// A list of exactly N numbers in `range` at `key`, when present.
+template <size_t N>
+std::optional<YamlNode> read_numbers(MapReader& r, std::string_view key,
+                                     std::array<double, N>& field, const Range& range) {
+  std::optional<YamlNode> n = r.get(key);
+  if (!n) return n;
+  if (list_size(*n) != N) n->fail("expected a list of " + std::to_string(N) + " numbers");
   size_t i = 0;
   for_each_element(*n, [&](const YamlNode& e) { field[i++] = read_double(e, range); });
+  return n;
 }
 
+// [low, high] in metres.
 void read_pair(MapReader& r, std::string_view key, std::array<double, 2>& field) {
-  const std::optional<YamlNode> n = r.get(key);
-  if (!n) return;
-  if (list_size(*n) != 2) n->fail("expected [low, high] in metres");
-  size_t i = 0;
-  for_each_element(*n, [&](const YamlNode& e) { field[i++] = read_double(e, closed(-2, 2)); });
-  if (field[0] >= field[1]) n->fail("low must be below high");
+  const std::optional<YamlNode> n = read_numbers(r, key, field, closed(-2, 2));
+  if (n && field[0] >= field[1]) n->fail("low must be below high");
 }
 
 void read_table(const YamlNode& node, TableInBase& t) {
@@ -45,8 +45,8 @@ void read_motion(const YamlNode& node, MotionConfig& m) {
   r.read("move_accel", m.move_accel, open_closed(0, 150));
   r.read("drag_speed", m.drag_speed, open_closed(0, 3));
   r.read("drag_accel", m.drag_accel, open_closed(0, 150));
-  read_triple(r, "retreat", m.retreat, closed(-2, 2));
-  read_triple(r, "tool_rotation", m.tool_rotation, closed(-7, 7));
+  read_numbers(r, "retreat", m.retreat, closed(-2, 2));
+  read_numbers(r, "tool_rotation", m.tool_rotation, closed(-7, 7));
   r.finish();
 }
 

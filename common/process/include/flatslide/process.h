@@ -22,7 +22,7 @@ void request_stop();
 // process's sequence numbers are never mistaken for duplicates.
 uint64_t new_incarnation();
 
-// "2026-12-13 21:50:03 actor0: text" to stderr (the process's log file).
+// "YYYY-MM-DD HH:MM:SS NAME: text" (UTC) to stderr (the process's log file).
 void log_line(const std::string& who, const std::string& text);
 
 // Logs a reader's newly rejected messages: how many, and the last reason
