@@ -66,11 +66,11 @@ agent:                           # the learner; TD3 settings below serve every a
   search_d: []                   # action units, ours: a_d offsets searched around each proposal at act time, scored by min(Q1, Q2) ([] and search_theta [] = off)
   search_theta: []               # action units (x pi rad), ours: a_theta offsets of that search
   critic_displacement: false     # bool, ours and qtd3: critics also see the slide's displacement and the slid object's edge margins after it (flatslide/critic_input.h)
-  veto_drag_m: 0                 # m, ours: act-time choice of k leaves out objects whose proposed slide the guards would cut shorter (0 = off; flatslide/per_object_td3_agent.h)
+  veto_drag_m: 0.005             # m, ours: act-time choice of k leaves out objects whose proposed slide the guards would cut shorter (0 = off; flatslide/per_object_td3_agent.h)
   veto_graspable: false          # bool, ours: act-time choice of k leaves out targets already graspable
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead
-  bc_demo_unfiltered: false      # bool, ours: demonstration rows are cloned without the Q filter of bc_weight
+  bc_demo_unfiltered: true       # bool, ours: demonstration rows are cloned without the Q filter of bc_weight
 
 replay:                          # train buffer B_t and demo buffer B_d
   capacity_transitions: 200000   # count, per buffer

@@ -80,8 +80,9 @@ struct PerObjectTd3Config {
   double bc_weight = 1.0;        // Q-filtered behaviour cloning (above); 0 = off
   // Demonstration rows (AgentBatch::demo_rows) are cloned without the Q
   // filter (ours; false = every row filtered). Why: the filter trusts a
-  // critic whose error is as large as the differences it filters on.
-  bool bc_demo_unfiltered = false;
+  // critic whose error is as large as the differences it filters on; cloned
+  // unfiltered, the imitation ceiling rose at nine objects (docs/learning.md).
+  bool bc_demo_unfiltered = true;
   SetNetSpec critic{{128, 128}, {128}, /*tanh_output=*/false, /*layer_norm=*/true,
                     /*context_max=*/false};
   double actor_lr = 3e-4;
@@ -119,7 +120,9 @@ struct PerObjectTd3Config {
   // is vetoed, the choice is over all of them. Why: in the step-limit
   // episodes at nine objects (tools/step_tally) most steps made no progress,
   // a fifth were drags under 3 mm and a seventh slid a graspable target.
-  double veto_drag_m = 0;
+  // 5 mm by default: it raised r9 and c6 on every set of weights tried;
+  // veto_graspable off: it did not (docs/learning.md).
+  double veto_drag_m = 0.005;
   bool veto_graspable = false;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
