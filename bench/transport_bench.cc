@@ -87,6 +87,7 @@ void declare(cli::Parser& p, Options& o) {
   p.option("--batches", o.batches, "N", "raw transitions phase: batches of 32").min(1);
   p.option("--requests", o.requests, "N", "raw sample round trips").min(1);
   p.option("--weights", o.weights, "N", "raw 2 MB weights packets at 10 Hz").min(1);
+  p.option("--shared-memory", o.shared_memory, "0|1", "DDS phases also over shared memory (transport.shared_memory)");
 }
 
 double checksum_ms() {
@@ -102,6 +103,7 @@ int run(const Options& o) {
   transport::TransportConfig config;
   config.domain_id = 1 + static_cast<int>(getpid() % 232);
   config.topic_prefix = "bench" + std::to_string(getpid());
+  config.shared_memory = o.shared_memory;
   const auto t0 = Clock::now();
   const ReplayCoreResult replay = replay_core_phase(o);
   const ActorResult actor = actor_phase(config, o);
@@ -115,12 +117,12 @@ int run(const Options& o) {
               "\"actor_transitions_published\": %lld, \"actor_transitions_received\": %lld, "
               "\"weights_latency_ms_p50\": %.3f, \"weights_latency_ms_p99\": %.3f, \"weights_blob_bytes\": %zu, "
               "\"weights_subscribers\": %d, \"weights_pairs\": %lld, \"weights_latency_ms_p99_after_first\": %.3f, "
-              "\"replay_insert_per_s\": %.0f, \"replay_sample_per_s\": %.0f}\n",
+              "\"replay_insert_per_s\": %.0f, \"replay_sample_per_s\": %.0f, \"shared_memory\": %s}\n",
               raw.tps, raw.rtt_p50, raw.rtt_p95, raw.weights_ms, checksum, actor.inprocess.steps_per_s(),
               actor.dds.steps_per_s(), static_cast<long long>(actor.dds.steps),
               static_cast<long long>(actor.dds.transitions), static_cast<long long>(actor.received), weights.p50,
               weights.p99, weights.blob_bytes, o.subscribers, static_cast<long long>(weights.pairs), weights.p99_later,
-              replay.insert_per_s, replay.sample_per_s);
+              replay.insert_per_s, replay.sample_per_s, o.shared_memory ? "true" : "false");
   return 0;
 }
 

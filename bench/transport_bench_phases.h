@@ -25,6 +25,7 @@ struct Options {
   int subscribers = 4;      // weights subscriber processes
   int replay_transitions = 200000;  // transitions inserted into the replay core
   int samples = 2000;       // 128-transition sample() calls on the replay core
+  bool shared_memory = false;  // the DDS phases over shared memory + UDP, else UDP only
 };
 
 int64_t now_ns();                               // CLOCK_MONOTONIC, ns

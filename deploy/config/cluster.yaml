@@ -15,7 +15,7 @@ transport:                       # Fast DDS 2.9; QoS profiles in deploy/dds/prof
   peers: []                      # peers: IPv4 addresses of the other hosts
   # listen_address: 10.0.0.2     # peers/server: this host's IPv4 address (absent = any)
   # server: "10.0.0.1:11811"     # server: the address of `fastdds discovery -i 0 -l IP -p PORT -b`
-  shared_memory: true            # bool, shared memory between processes of one host
+  shared_memory: false           # bool, shared memory between processes of one host (off: see docs/distributed.md)
 
 actor:
   publish_every_transitions: 32  # count, a batch leaves when this full or at an episode end

@@ -30,7 +30,7 @@ ClusterConfig perturbed() {
   c.transport.peers = {"10.0.0.2", "10.0.0.3"};
   c.transport.listen_address = "10.0.0.1";
   c.transport.profiles_file = "/tmp/profiles.xml";
-  c.transport.shared_memory = false;
+  c.transport.shared_memory = true;  // not the default
   c.transport.topic_prefix = "t1";
   c.actor = {0, 16, false, 6, 2, {0.2, 0.3}, false, 5, 3};
   c.replay.service.pending_limit = 100;

@@ -18,7 +18,7 @@ name=faults_test
 source "$(dirname "$0")/lib.sh"
 cat >"$dir/cluster.yaml" <<YAML
 run_dir: "$dir/run"
-transport: {domain_id: $domain, discovery: multicast, shared_memory: true, topic_prefix: "faults$id"}
+transport: {domain_id: $domain, discovery: multicast, topic_prefix: "faults$id"}
 replay: {demo_episodes: 4, demo_file: "", samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
 learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 40}
 YAML

@@ -26,7 +26,13 @@ struct TransportConfig {
   std::vector<std::string> peers;     // "peers": IPv4 addresses of the other hosts
   std::string listen_address;         // "peers"/"server": this host's IPv4 address, "" = any
   std::string server;                 // "server": "ip:port" of `fastdds discovery -i 0 ...`
-  bool shared_memory = true;          // false: UDPv4 only
+  // true: shared memory between processes of one host, beside UDPv4. Off by
+  // default: Fast DDS 2.9 lets a process restarted after kill -9 take over
+  // its predecessor's shared-memory port while the peers keep writing into
+  // the old one, so the restarted process can stay deaf (a replay restart
+  // that never received a batch in 90 s); UDP with 4 MB socket buffers
+  // carries the same traffic (docs/distributed.md).
+  bool shared_memory = false;
   std::string topic_prefix = "flatslide";  // topics are "<prefix>/<kind>"
 };
 
