@@ -64,7 +64,7 @@ endfunction()
 set(FLATSLIDE_ONLY "" CACHE STRING "build only these component folders")
 set(components
     idl common/geometry common/cli common/fsutil common/scene common/config common/task common/sim
-    common/masks common/nn common/env common/scenegen common/render common/expert
+    common/masks common/nn common/env common/scenegen common/render common/camera common/expert
     common/replay common/recorder common/algo common/trainer common/curriculum common/protocol common/transport
     common/weights common/process actor replay learner evaluator cluster robot_bridge tools bench)
 if(FLATSLIDE_ONLY)

@@ -31,6 +31,10 @@ std::vector<TagCorners> detect_tags(const cv::Mat& image) {
       cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
   cv::Ptr<cv::aruco::DetectorParameters> params = cv::aruco::DetectorParameters::create();
   params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_CONTOUR;
+  // A tag with a one-cell white margin on a darker surface also gives the
+  // margin's outline as a candidate; at the default 0.05 of the perimeter it
+  // is too close to the tag's own square, which is then dropped.
+  params->minMarkerDistanceRate = 0.02;
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
   cv::aruco::detectMarkers(grey, dict, corners, ids, params);
