@@ -36,6 +36,7 @@ CatalogueObject read_object(const YamlNode& node) {
   r.read("target", o.target);
   r.read("density", o.density, closed(50, 20000));
   if (auto n = r.get("tag_in_body")) o.tag_in_body = read_tag_pose(*n);
+  r.read("tag_size", o.tag_size, closed(0.005, 0.2));  // m
   r.finish();
   if (const std::string bad = validate_shape(o.shape); !bad.empty()) node.fail("invalid shape: " + bad);
   return o;
@@ -55,6 +56,7 @@ ObjectCatalogue parse_catalogue(const std::string& text, const std::string& name
       tag.id = static_cast<int>(read_int(t.require("id"), 0, 586));
       tag.at.x = read_double(t.require("x"), closed(-2, 2));  // m, table frame
       tag.at.y = read_double(t.require("y"), closed(-2, 2));
+      t.read("size", tag.size, closed(0, 0.5));  // m
       t.finish();
       if (!used.insert(tag.id).second) e.fail("tag " + std::to_string(tag.id) + " is used twice");
       c.table_tags.push_back(tag);

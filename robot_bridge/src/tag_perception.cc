@@ -1,5 +1,6 @@
 #include "flatslide/tag_perception.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -51,6 +52,27 @@ Vec2 to_table(const TableHomography& h, cv::Point2d p) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
+namespace {
+
+// The point pairs a table tag gives: its four corners in the marker's order
+// (top-left first, top toward +y) where its size is known, else its centre.
+void table_points(const TableTag& t, const TagCorners& s, std::vector<cv::Point2d>& pixels,
+                  std::vector<cv::Point2d>& table) {
+  if (t.size <= 0) {
+    pixels.push_back(centre(s.corners));
+    table.push_back({t.at.x, t.at.y});
+    return;
+  }
+  const double h = t.size / 2;
+  const cv::Point2d corners[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
+  for (int k = 0; k < 4; ++k) {
+    pixels.push_back(s.corners[k]);
+    table.push_back({t.at.x + corners[k].x, t.at.y + corners[k].y});
+  }
+}
+
+}  // namespace
+
 TableHomography fit_table_homography(const std::vector<TagCorners>& seen,
                                      const std::vector<TableTag>& table_tags, double max_rms_m) {
   TableHomography h;
@@ -58,11 +80,10 @@ TableHomography fit_table_homography(const std::vector<TagCorners>& seen,
   for (const TableTag& t : table_tags) {
     for (const TagCorners& s : seen) {
       if (s.id != t.id) continue;
-      pixels.push_back(centre(s.corners));
-      table.push_back({t.at.x, t.at.y});
+      table_points(t, s, pixels, table);
+      ++h.tags;
     }
   }
-  h.tags = static_cast<int>(pixels.size());
   if (h.tags < 4) {
     h.error = "only " + std::to_string(h.tags) + " of the table's tags seen; at least 4 are needed";
     return h;
@@ -88,16 +109,68 @@ TableHomography fit_table_homography(const std::vector<TagCorners>& seen,
   return h;
 }
 
+cv::Vec3d camera_centre(const TableHomography& h, const cv::Matx33d& K) {
+  // table (x, y, 1) -> pixel is K [r1 r2 t] up to scale (Zhang's method).
+  const cv::Matx33d m = K.inv() * h.pixel_to_table.inv();
+  cv::Vec3d r1(m(0, 0), m(1, 0), m(2, 0)), r2(m(0, 1), m(1, 1), m(2, 1)), t(m(0, 2), m(1, 2), m(2, 2));
+  double scale = 2 / (cv::norm(r1) + cv::norm(r2));
+  if (t[2] < 0) scale = -scale;  // the table lies in front of the camera
+  r1 *= scale;
+  r2 *= scale;
+  t *= scale;
+  const cv::Vec3d r3 = r1.cross(r2);
+  const cv::Matx33d camera_from_table(r1[0], r2[0], r3[0], r1[1], r2[1], r3[1], r1[2], r2[2], r3[2]);
+  return -(camera_from_table.t() * t);
+}
+
+std::vector<TagCorners> undistorted(const std::vector<TagCorners>& tags, const cv::Matx33d& K,
+                                    const std::array<double, 5>& distortion) {
+  std::vector<TagCorners> out = tags;
+  if (std::all_of(distortion.begin(), distortion.end(), [](double k) { return k == 0; })) return out;
+  std::vector<cv::Point2d> in, fixed;
+  for (const TagCorners& t : tags) in.insert(in.end(), t.corners.begin(), t.corners.end());
+  if (in.empty()) return out;
+  cv::undistortPoints(in, fixed, K, std::vector<double>(distortion.begin(), distortion.end()),
+                      cv::noArray(), K);
+  for (size_t i = 0; i < out.size(); ++i) {
+    for (int k = 0; k < 4; ++k) out[i].corners[k] = fixed[4 * i + k];
+  }
+  return out;
+}
+
+namespace {
+
+// Where the ray through the table-plane point p0 meets the plane z = height.
+Vec2 at_height(Vec2 p0, const cv::Vec3d& camera, double height) {
+  const double s = (camera[2] - height) / camera[2];
+  return {camera[0] + s * (p0.x - camera[0]), camera[1] + s * (p0.y - camera[1])};
+}
+
+double tag_height(const ObjectCatalogue& catalogue, int id) {
+  for (const CatalogueObject& o : catalogue.objects) {
+    if (o.tag == id) return o.shape.thickness;
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::vector<TagSighting> object_sightings(const std::vector<TagCorners>& seen,
                                           const ObjectCatalogue& catalogue,
-                                          const TableHomography& h) {
+                                          const TableHomography& h,
+                                          const cv::Vec3d* camera_centre) {
   std::set<int> table_ids;
   for (const TableTag& t : catalogue.table_tags) table_ids.insert(t.id);
   std::vector<TagSighting> out;
   for (const TagCorners& s : seen) {
     if (table_ids.count(s.id)) continue;
-    const Vec2 c = to_table(h, centre(s.corners));
-    const Vec2 left = to_table(h, s.corners[0]), right = to_table(h, s.corners[1]);
+    const double height = camera_centre ? tag_height(catalogue, s.id) : 0;
+    auto read = [&](cv::Point2d pixel) {
+      const Vec2 p0 = to_table(h, pixel);
+      return height > 0 ? at_height(p0, *camera_centre, height) : p0;
+    };
+    const Vec2 c = read(centre(s.corners));
+    const Vec2 left = read(s.corners[0]), right = read(s.corners[1]);
     out.push_back({s.id, {c.x, c.y, std::atan2(right.y - left.y, right.x - left.x)}});
   }
   return out;

@@ -24,12 +24,16 @@ struct CatalogueObject {
   // The tag's centre and yaw in the object's body frame (m, m, rad): where
   // the tag sits relative to the centroid and the shape's x axis.
   Pose2 tag_in_body;
+  double tag_size = 0.03;   // m, side of the tag's black square (printed with a one-cell white margin)
 };
 
-// A tag fixed on the table at a known point (its centre, table frame, m).
+// A tag fixed on the table at a known point (its centre, table frame, m),
+// printed square to the table's axes: its top edge toward +y, read left to
+// right along +x.
 struct TableTag {
   int id = 0;
   Vec2 at;
+  double size = 0;  // m, side of its black square; 0 = unknown (its centre alone is fitted)
 };
 
 struct ObjectCatalogue {

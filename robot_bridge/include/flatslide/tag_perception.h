@@ -35,19 +35,33 @@ struct TableHomography {
   bool ok() const { return error.empty(); }
 };
 
-// Fitted on the centres of the table tags seen (at least 4); refused when
-// the RMS residual exceeds max_rms_m.
+// Fitted on the table tags seen (at least 4): on their four corners where
+// the catalogue gives their size, else on their centres; refused when the
+// RMS residual exceeds max_rms_m.
 TableHomography fit_table_homography(const std::vector<TagCorners>& seen,
                                      const std::vector<TableTag>& table_tags, double max_rms_m);
+
+// The camera centre (table frame, m) that a homography of an undistorted
+// image implies, given the camera's intrinsic matrix.
+cv::Vec3d camera_centre(const TableHomography& h, const cv::Matx33d& K);
+
+// The tags with their corners undistorted (pixels of the ideal pinhole
+// with the same K).
+std::vector<TagCorners> undistorted(const std::vector<TagCorners>& tags, const cv::Matx33d& K,
+                                    const std::array<double, 5>& distortion);
 
 // Table-frame point of an image pixel.
 Vec2 to_table(const TableHomography& h, cv::Point2d pixel);
 
 // Each tag not on the table as a table-frame pose: its centre (the corners'
 // intersection of diagonals, mapped) and the yaw of its top edge, left to
-// right (the tag's x axis).
+// right (the tag's x axis). With the camera centre, a catalogued object's
+// tag is read on its top, `thickness` above the table (a tag 15 mm up,
+// 20 cm off the camera's axis 0.8 m above, would read 4 mm off on the
+// table plane); without it, or for a tag in no entry, on the table plane.
 std::vector<TagSighting> object_sightings(const std::vector<TagCorners>& seen,
                                           const ObjectCatalogue& catalogue,
-                                          const TableHomography& h);
+                                          const TableHomography& h,
+                                          const cv::Vec3d* camera_centre = nullptr);
 
 }  // namespace flatslide
