@@ -34,3 +34,10 @@ if(TARGET flatslide_transport)
     flatslide_replay_service flatslide_weights flatslide_config flatslide_warnings)
   flatslide_help_test(transport_bench)
 endif()
+
+if(TARGET flatslide_robot_bridge)
+  add_executable(perception_bench perception_bench.cc)
+  target_link_libraries(perception_bench PRIVATE flatslide_cli flatslide_robot_bridge flatslide_masks
+    flatslide_config opencv_imgcodecs opencv_imgproc flatslide_warnings)
+  flatslide_help_test(perception_bench)
+endif()

@@ -2,9 +2,9 @@
 # motion side: robot.yaml, a slide as a tool path, the safety check, URScript.
 add_library(flatslide_robot_bridge src/robot_config.cc src/tool_path.cc src/motion_safety.cc
   src/urscript.cc src/ur_state.cc src/motion_watchdog.cc src/ur_link.cc src/motion_executor.cc
-  src/object_catalogue.cc src/tag_perception.cc src/perception.cc src/sim_world.cc)
+  src/object_catalogue.cc src/tag_perception.cc src/perception.cc src/sim_world.cc src/image_masks.cc)
 target_include_directories(flatslide_robot_bridge PUBLIC include)
 # OpenCV's aruco (contrib) detects tag36h11 (DICT_APRILTAG_36h11); calib3d
 # fits the homography.
-target_link_libraries(flatslide_robot_bridge PUBLIC flatslide_sim flatslide_config flatslide_camera opencv_core
+target_link_libraries(flatslide_robot_bridge PUBLIC flatslide_sim flatslide_config flatslide_camera flatslide_masks opencv_core
   PRIVATE opencv_aruco opencv_calib3d opencv_imgproc flatslide_warnings)

@@ -10,6 +10,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "flatslide/image_masks.h"
+#include "flatslide/masks.h"
 #include "flatslide/sim_world.h"
 
 namespace flatslide {
@@ -130,6 +132,55 @@ TEST(PerceptionTest, AHiddenObjectOrTooFewTableTagsIsReported) {
   p = perceive(moved.render(states_of(truth)), camera, c, truth.table, 0.002);
   EXPECT_FALSE(p.ok());
   EXPECT_NE(p.error().find("table: only 2 of the table's tags seen"), std::string::npos) << p.error();
+}
+
+}  // namespace
+}  // namespace flatslide
+
+namespace flatslide {
+namespace {
+
+cv::Mat true_mask(const Scene& s, const TopView& view) {
+  MaskConfig mc;
+  mc.global_width = view.width;
+  mc.global_height = view.height;
+  WorkspaceConfig ws;
+  ws.camera_region = view.window;
+  MaskRenderer r(mc, ws);
+  GlobalMasks m;
+  r.render_global(s, states_of(s), m);
+  return m.objects;
+}
+
+TEST(ImageMasksTest, TheImagesObjectMaskMatchesTheFootprintsInAnyLight) {
+  const Scene truth = three_objects();
+  const ObjectCatalogue c = catalogue_for_scene(truth, kTableTags);
+  const CameraModel camera;
+  const cv::Mat image = render(camera, c, truth);
+  const Perception p = perceive(image, camera, c, truth.table, 0.002);
+  ASSERT_TRUE(p.ok()) << p.error();
+  TopView view;
+  view.window = WorkspaceConfig{}.camera_region;
+  view.plane_z = 0.015;  // the objects' mean thickness
+  const cv::Mat expected = true_mask(truth, view);
+  const cv::Mat top = top_view(image, p.table, p.camera_centre, view);
+  const double clean = mask_iou(segment_objects(top, view, truth.table, c.table_tags), expected);
+  EXPECT_GT(clean, 0.93);
+  cv::Mat dim;
+  top.convertTo(dim, -1, 0.5, 0);
+  EXPECT_GT(mask_iou(segment_objects(dim, view, truth.table, c.table_tags), expected), 0.9);
+  // The table's tags are not objects: without leaving them out they would be.
+  EXPECT_LT(mask_iou(segment_objects(top, view, truth.table, {}), expected), clean - 0.1);
+  std::printf("mask IoU %.3f\n", clean);
+}
+
+TEST(ImageMasksTest, IouOfMasks) {
+  cv::Mat a(4, 4, CV_8U, cv::Scalar(0)), b(4, 4, CV_8U, cv::Scalar(0));
+  EXPECT_EQ(mask_iou(a, b), 1.0);
+  a(cv::Rect(0, 0, 2, 2)) = 1;
+  b(cv::Rect(1, 0, 2, 2)) = 1;
+  EXPECT_DOUBLE_EQ(mask_iou(a, b), 2.0 / 6.0);
+  EXPECT_THROW(mask_iou(a, cv::Mat(3, 3, CV_8U)), std::invalid_argument);
 }
 
 }  // namespace

@@ -14,10 +14,11 @@ namespace {
 constexpr double kPrintMargin = 1.25;   // printed side / black square: one white cell each side of 8
 constexpr double kPrintThickness = 0.0002;  // m, the paper a tag is printed on
 
-// Object colours: far from the table's wood and from each other in hue.
+// Object colours: far from the table's wood, the floor's grey and each
+// other.
 const char* const kPalette[] = {"0.20 0.35 0.75 1", "0.75 0.20 0.20 1", "0.20 0.60 0.30 1",
                                 "0.85 0.60 0.10 1", "0.50 0.25 0.60 1", "0.10 0.55 0.60 1",
-                                "0.55 0.55 0.55 1", "0.80 0.35 0.55 1", "0.35 0.30 0.20 1"};
+                                "0.55 0.55 0.55 1", "0.80 0.35 0.55 1", "0.95 0.95 0.90 1"};
 
 std::vector<unsigned char> tag_png(int id) {
   const cv::Ptr<cv::aruco::Dictionary> dict =
