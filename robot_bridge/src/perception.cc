@@ -4,8 +4,9 @@ namespace flatslide {
 
 std::string Perception::error() const {
   if (!table.ok()) return "table: " + table.error;
-  if (!scene.ok()) return scene.problems.front();
-  return "";
+  std::string all;
+  for (const std::string& p : scene.problems) all += (all.empty() ? "" : "; ") + p;
+  return all;
 }
 
 Perception perceive(const cv::Mat& image, const CameraModel& camera, const ObjectCatalogue& catalogue,

@@ -52,6 +52,13 @@ Vec2 to_table(const TableHomography& h, cv::Point2d p) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
+cv::Point2d to_pixel(const TableHomography& h, const cv::Vec3d& c, const cv::Vec3d& p) {
+  // The table-plane point on the same camera ray, then the inverse homography.
+  const double s = c[2] / (c[2] - p[2]);
+  const cv::Vec3d q = h.pixel_to_table.inv() * cv::Vec3d(c[0] + s * (p[0] - c[0]), c[1] + s * (p[1] - c[1]), 1.0);
+  return {q[0] / q[2], q[1] / q[2]};
+}
+
 namespace {
 
 // The point pairs a table tag gives: its four corners in the marker's order

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <thread>
 
-#include "fake_ur.h"
+#include "flatslide/fake_ur.h"
 #include "flatslide/app_config.h"
 #include "flatslide/scenegen.h"
 #include "flatslide/urscript.h"
@@ -31,7 +31,7 @@ class MotionExecutorTest : public ::testing::Test {
     }
     path_ = plan_tool_path(scene_, states_, app_.sim, config_.motion, {0, 0.06, 0.5});
     const std::array<double, 6> home = base_pose(config_.motion.retreat, config_);
-    fake_ = std::make_unique<testing::FakeUr>(std::array<double, 3>{home[0], home[1], home[2]});
+    fake_ = std::make_unique<FakeUr>(std::array<double, 3>{home[0], home[1], home[2]});
     config_.host = "127.0.0.1";
     config_.script_port = fake_->script_port();
     config_.state_port = fake_->state_port();
@@ -39,7 +39,7 @@ class MotionExecutorTest : public ::testing::Test {
   }
 
   // Runs `fault` on the fake 0.3 s into the path.
-  MotionOutcome run_with(const std::function<void(testing::FakeUr&)>& fault) {
+  MotionOutcome run_with(const std::function<void(FakeUr&)>& fault) {
     UrLink link(config_);
     std::thread t([&] {
       std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -61,7 +61,7 @@ class MotionExecutorTest : public ::testing::Test {
   Scene scene_;
   std::vector<ObjectState> states_;
   ToolPath path_;
-  std::unique_ptr<testing::FakeUr> fake_;
+  std::unique_ptr<FakeUr> fake_;
   std::unique_ptr<MotionWatchdog> watchdog_;
 };
 
@@ -77,7 +77,7 @@ TEST_F(MotionExecutorTest, APathRunsMoveByMoveToItsEnd) {
 }
 
 TEST_F(MotionExecutorTest, ASilentStreamStopsTheArmAndLatches) {
-  const MotionOutcome out = run_with([](testing::FakeUr& f) { f.silence(true); });
+  const MotionOutcome out = run_with([](FakeUr& f) { f.silence(true); });
   EXPECT_FALSE(out.completed);
   EXPECT_TRUE(out.stopped);
   EXPECT_NE(out.reason.find("limits.state_timeout"), std::string::npos) << out.reason;
@@ -93,7 +93,7 @@ TEST_F(MotionExecutorTest, ASilentStreamStopsTheArmAndLatches) {
 }
 
 TEST_F(MotionExecutorTest, AProtectiveStopEndsTheEpisodeWithoutFurtherCommands) {
-  const MotionOutcome out = run_with([](testing::FakeUr& f) { f.protective_stop(); });
+  const MotionOutcome out = run_with([](FakeUr& f) { f.protective_stop(); });
   EXPECT_FALSE(out.completed);
   EXPECT_FALSE(out.stopped);
   EXPECT_NE(out.reason.find("safety mode 3"), std::string::npos) << out.reason;
@@ -101,20 +101,20 @@ TEST_F(MotionExecutorTest, AProtectiveStopEndsTheEpisodeWithoutFurtherCommands) 
 }
 
 TEST_F(MotionExecutorTest, AStalledToolIsStoppedWhenItsMoveTakesTooLong) {
-  const MotionOutcome out = run_with([](testing::FakeUr& f) { f.set_speed_factor(0.0); });
+  const MotionOutcome out = run_with([](FakeUr& f) { f.set_speed_factor(0.0); });
   EXPECT_TRUE(out.stopped);
   EXPECT_NE(out.reason.find("did not arrive in time"), std::string::npos) << out.reason;
 }
 
 TEST_F(MotionExecutorTest, AToolOffItsPathIsStopped) {
-  const MotionOutcome out = run_with([](testing::FakeUr& f) { f.set_offset_z(0.03); });
+  const MotionOutcome out = run_with([](FakeUr& f) { f.set_offset_z(0.03); });
   EXPECT_TRUE(out.stopped);
   EXPECT_NE(out.reason.find("limits.max_deviation"), std::string::npos) << out.reason;
 }
 
 TEST_F(MotionExecutorTest, ADroppedConnectionIsAnErrorNamingTheStream) {
   try {
-    run_with([](testing::FakeUr& f) { f.drop_connections(); });
+    run_with([](FakeUr& f) { f.drop_connections(); });
     FAIL() << "no error";
   } catch (const UrLinkError& e) {
     EXPECT_NE(std::string(e.what()).find("127.0.0.1:"), std::string::npos) << e.what();

@@ -24,7 +24,7 @@ struct Perception {
   std::vector<TagSighting> sightings;  // object tags, read on their tops
   PerceivedScene scene;
   bool ok() const { return table.ok() && scene.ok(); }
-  // The first problem, for a log line; "" when ok().
+  // Every problem, for a log line ("; " between them); "" when ok().
   std::string error() const;
 };
 

@@ -52,6 +52,9 @@ std::vector<TagCorners> undistorted(const std::vector<TagCorners>& tags, const c
 
 // Table-frame point of an image pixel.
 Vec2 to_table(const TableHomography& h, cv::Point2d pixel);
+// The pixel a table-frame point (m, z above the table) is seen at, given
+// the camera centre the homography implies (camera_centre()).
+cv::Point2d to_pixel(const TableHomography& h, const cv::Vec3d& camera_centre, const cv::Vec3d& point);
 
 // Each tag not on the table as a table-frame pose: its centre (the corners'
 // intersection of diagonals, mapped) and the yaw of its top edge, left to

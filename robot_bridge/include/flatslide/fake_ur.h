@@ -1,9 +1,11 @@
-// A fake UR controller for the bridge's tests: real TCP sockets on
-// loopback, a secondary-interface port that takes URScript (movel, stopl)
-// and a real-time port that streams 5.x state packets at 125 Hz while a
-// simulated tool moves toward the last movel's pose at its speed. Faults on
-// command: a silent stream, a protective stop, dropped connections, a tool
-// slower than commanded, a tool off its path.
+// A fake UR controller for the bridge's tests and its simulated lab: real
+// TCP sockets on loopback, a secondary-interface port that takes URScript
+// (movel, stopl) and a real-time port that streams 5.x state packets at
+// 125 Hz while a simulated tool moves toward the last movel's pose at its
+// speed (no acceleration ramp, no joints). Faults on command: a silent
+// stream, a protective stop, dropped connections, a tool slower than
+// commanded, a tool off its path. The tool's trace (every 8 ms step it
+// moved) is kept for the simulated lab to slide objects along.
 #pragma once
 
 #include <array>
@@ -13,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-namespace flatslide::testing {
+namespace flatslide {
 
 class FakeUr {
  public:
@@ -31,6 +33,9 @@ class FakeUr {
   std::vector<std::string> programs() const;  // every complete program received
   int stops() const { return stops_; }        // stopl commands received
   std::array<double, 3> tool() const;
+  // The tool positions (base frame, m) since the last call, one per step it moved.
+  std::vector<std::array<double, 3>> take_trace();
+  static constexpr size_t kMaxTrace = 200000;  // 27 min of motion; later steps are not kept
 
  private:
   void run();
@@ -48,8 +53,9 @@ class FakeUr {
   double speed_ = 0;
   std::string buffer_;
   std::vector<std::string> programs_;
+  std::vector<std::array<double, 3>> trace_;
   double time_ = 0;
   std::thread thread_;
 };
 
-}  // namespace flatslide::testing
+}  // namespace flatslide

@@ -1,4 +1,4 @@
-#include "fake_ur.h"
+#include "flatslide/fake_ur.h"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -12,7 +12,7 @@
 
 #include "flatslide/ur_state.h"
 
-namespace flatslide::testing {
+namespace flatslide {
 
 namespace {
 
@@ -96,6 +96,14 @@ void FakeUr::step(double dt) {
   for (int i = 0; i < 3; ++i) d2 += (target_[i] - tool_[i]) * (target_[i] - tool_[i]);
   const double d = std::sqrt(d2), s = speed_ * speed_factor_ * dt;
   for (int i = 0; i < 3; ++i) tool_[i] = d <= s ? target_[i] : tool_[i] + (target_[i] - tool_[i]) * s / d;
+  if (d > 0 && trace_.size() < kMaxTrace) trace_.push_back(tool_);
+}
+
+std::vector<std::array<double, 3>> FakeUr::take_trace() {
+  std::lock_guard<std::mutex> l(mu_);
+  std::vector<std::array<double, 3>> out;
+  out.swap(trace_);
+  return out;
 }
 
 void FakeUr::stream(int fd) {
@@ -131,4 +139,4 @@ void FakeUr::run() {
   if (state >= 0) close(state);
 }
 
-}  // namespace flatslide::testing
+}  // namespace flatslide

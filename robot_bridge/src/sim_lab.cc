@@ -1,0 +1,81 @@
+#include "flatslide/sim_lab.h"
+
+#include <cmath>
+
+#include "flatslide/urscript.h"
+
+namespace flatslide {
+
+namespace {
+
+// Base frame -> table frame (robot_config.h: p_base = Rz(yaw) p_table + t).
+std::array<double, 3> to_table(const std::array<double, 3>& p, const TableInBase& t) {
+  const double x = p[0] - t.x, y = p[1] - t.y, c = std::cos(t.yaw), s = std::sin(t.yaw);
+  return {c * x + s * y, -s * x + c * y, p[2] - t.z};
+}
+
+}  // namespace
+
+SimLab::SimLab(const EnvConfig& env, RobotConfig robot, const CameraModel& camera,
+               std::vector<TableTag> table_tags, double time_scale)
+    : world_(env), robot_(std::move(robot)), camera_(camera), table_tags_(std::move(table_tags)) {
+  const std::array<double, 6> home = base_pose(robot_.motion.retreat, robot_);
+  controller_ = std::make_unique<FakeUr>(std::array<double, 3>{home[0], home[1], home[2]});
+  controller_->set_speed_factor(time_scale);
+  robot_.host = "127.0.0.1";
+  robot_.script_port = controller_->script_port();
+  robot_.state_port = controller_->state_port();
+  arm_ = std::make_unique<UrArm>(robot_);
+}
+
+const ObjectCatalogue& SimLab::reset(const Scene& scene) {
+  world_.reset(scene);
+  catalogue_ = catalogue_for_scene(scene, table_tags_);
+  sim_camera_ = std::make_unique<SimCamera>(camera_, camera_setup(catalogue_, scene.table));
+  return catalogue_;
+}
+
+cv::Mat SimLab::capture() {
+  if (!sim_camera_) throw std::runtime_error("sim lab: capture before reset");
+  return sim_camera_->render(world_.states());
+}
+
+SlideAction SimLab::traced_slide(const std::vector<std::array<double, 3>>& trace_base) const {
+  SlideAction none{-1, 0, 0};
+  if (trace_base.empty()) return none;
+  std::vector<std::array<double, 3>> trace;
+  double low = 1e9;
+  for (const auto& p : trace_base) {
+    trace.push_back(to_table(p, robot_.table));
+    low = std::min(low, trace.back()[2]);
+  }
+  // The drag: the stretch within 1 mm of the lowest point.
+  size_t first = trace.size(), last = 0;
+  for (size_t i = 0; i < trace.size(); ++i) {
+    if (trace[i][2] > low + 0.001) continue;
+    first = std::min(first, i);
+    last = i;
+  }
+  const Vec2 a{trace[first][0], trace[first][1]}, b{trace[last][0], trace[last][1]};
+  const std::vector<ObjectState>& states = world_.states();
+  for (size_t k = 0; k < states.size(); ++k) {
+    const ObjectSpec& o = world_.scene().objects[k];
+    if (states[k].fell || low >= o.shape.thickness) continue;  // the tool stayed above its top
+    if (inner_clearance_convex(world_footprint(o.shape, states[k].pose), a) <= 0) continue;
+    return {static_cast<int>(k), norm(b - a), std::atan2(b.y - a.y, b.x - a.x)};
+  }
+  return none;
+}
+
+MotionOutcome SimLab::execute(const ToolPath& path) {
+  controller_->take_trace();  // whatever moved before this path
+  const MotionOutcome out = arm_->execute(path);
+  last_slide_ = traced_slide(controller_->take_trace());
+  if (!world_.done()) {
+    // Pressing nothing is a wasted step, as a rejected slide is.
+    world_.step(last_slide_.object >= 0 ? last_slide_ : SlideAction{0, 0, 0});
+  }
+  return out;
+}
+
+}  // namespace flatslide
