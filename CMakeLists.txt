@@ -19,7 +19,7 @@ find_package(mujoco 2.2 REQUIRED)
 # directory; it exists only with libqhull-dev. Keep just the real one.
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "/usr/include")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 

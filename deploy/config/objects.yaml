@@ -8,6 +8,9 @@ table_tags:                  # tags fixed at table height, square to its axes (t
   - {id: 1, x: 0.23, y: -0.19, size: 0.05}
   - {id: 2, x: 0.23, y: 0.19, size: 0.05}
   - {id: 3, x: -0.23, y: 0.19, size: 0.05}
+  # two more on the sides objects are not slid past: an object overhanging a corner may hide a corner tag
+  - {id: 4, x: -0.23, y: 0.0, size: 0.05}
+  - {id: 5, x: 0.0, y: -0.19, size: 0.05}
 objects:                     # tag_size: side of the tag's black square (m, default 0.03), printed with a one-cell white margin
   - {tag: 10, name: "blue book", shape: rectangle, size_a: 0.08, size_b: 0.06, thickness: 0.015, target: true}
   - {tag: 11, name: "grey board", shape: rectangle, size_a: 0.07, size_b: 0.05, thickness: 0.012}

@@ -6,6 +6,19 @@ table_in_base:                 # the table frame's origin and yaw in the base fr
   y: 0.24                      # m, the simulator's robot base sits 0.24 m behind the table centre
   z: 0.0                       # m, the table surface in the base frame
   yaw: 0.0                     # rad
+perception:
+  camera:                      # the top camera (calibration: OpenCV's pinhole + 5 distortion coefficients)
+    width: 1600                # px
+    height: 1200               # px
+    fx: 2000                   # px, focal lengths
+    fy: 2000
+    cx: 799.5                  # px, principal point (pixel centres at integers)
+    cy: 599.5
+    distortion: [0, 0, 0, 0, 0]  # k1, k2, p1, p2, k3
+    position: [0.0, 0.0, 0.8]  # m, the camera centre, table frame
+    rotation: [3.14159265358979, 0.0, 0.0]  # rad, axis-angle of the camera frame (x right, y down, z out) in the table frame: looking down
+  max_table_rms: 0.003         # m, largest residual of the table-tag homography (refit every frame)
+  settle: 0.5                  # s, wait after a slide before the next image
 motion:                        # a slide as tool moves: approach, descend, drag, lift, retreat
   approach_height: 0.03        # m, above the object's top before and after the drag
   press_depth: 0.004           # m, commanded below the object's top while dragging

@@ -66,10 +66,38 @@ void read_limits(const YamlNode& node, SafetyLimits& l) {
   r.finish();
 }
 
+void read_camera(const YamlNode& node, CameraModel& cam) {
+  MapReader r(node);
+  r.read("width", cam.width, 16, 8192);
+  r.read("height", cam.height, 16, 8192);
+  r.read("fx", cam.fx, open_closed(0, 1e5));
+  r.read("fy", cam.fy, open_closed(0, 1e5));
+  r.read("cx", cam.cx, closed(0, 8192));
+  r.read("cy", cam.cy, closed(0, 8192));
+  read_numbers(r, "distortion", cam.distortion, closed(-10, 10));
+  std::array<double, 3> position{cam.position[0], cam.position[1], cam.position[2]};
+  std::array<double, 3> rotation{cam.rotation[0], cam.rotation[1], cam.rotation[2]};
+  read_numbers(r, "position", position, closed(-5, 5));
+  read_numbers(r, "rotation", rotation, closed(-7, 7));
+  cam.position = {position[0], position[1], position[2]};
+  cam.rotation = {rotation[0], rotation[1], rotation[2]};
+  r.finish();
+  if (const std::string e = validate_camera(cam); !e.empty()) node.fail(e);
+}
+
+void read_perception(const YamlNode& node, PerceptionConfig& p) {
+  MapReader r(node);
+  if (auto n = r.get("camera")) read_camera(*n, p.camera);
+  r.read("max_table_rms", p.max_table_rms, open_closed(0, 0.05));
+  r.read("settle", p.settle, closed(0, 10));
+  r.finish();
+}
+
 RobotConfig read_robot_config(const YamlNode& root) {
   RobotConfig c;
   MapReader r(root);
   if (auto n = r.get("table_in_base")) read_table(*n, c.table);
+  if (auto n = r.get("perception")) read_perception(*n, c.perception);
   if (auto n = r.get("motion")) read_motion(*n, c.motion);
   if (auto n = r.get("limits")) read_limits(*n, c.limits);
   r.read("host", c.host);

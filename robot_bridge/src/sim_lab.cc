@@ -1,5 +1,6 @@
 #include "flatslide/sim_lab.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "flatslide/urscript.h"
@@ -22,6 +23,9 @@ SimLab::SimLab(const EnvConfig& env, RobotConfig robot, const CameraModel& camer
   const std::array<double, 6> home = base_pose(robot_.motion.retreat, robot_);
   controller_ = std::make_unique<FakeUr>(std::array<double, 3>{home[0], home[1], home[2]});
   controller_->set_speed_factor(time_scale);
+  // The fake controller is a thread of this process: on a loaded machine it
+  // may miss 0.1 s of its 125 Hz stream without any arm being at fault.
+  robot_.limits.state_timeout = std::max(robot_.limits.state_timeout, kSimStateTimeout);
   robot_.host = "127.0.0.1";
   robot_.script_port = controller_->script_port();
   robot_.state_port = controller_->state_port();

@@ -30,7 +30,9 @@ std::string error_of(const std::string& text) {
 
 TEST(ObjectCatalogueTest, TheShippedExampleLoads) {
   const ObjectCatalogue c = load_catalogue(repository_root() + "/deploy/config/objects.yaml");
-  EXPECT_EQ(c.table_tags.size(), 4u);
+  EXPECT_EQ(c.table_tags.size(), 6u);
+  EXPECT_EQ(c.table_tags[0].size, 0.05);
+  EXPECT_EQ(c.objects[3].tag_size, 0.02);
   EXPECT_EQ(c.objects.size(), 5u);
   EXPECT_EQ(c.objects[2].shape.kind, ShapeKind::kDisc);
 }

@@ -27,7 +27,20 @@ TEST(RobotConfigTest, TheShippedFileHoldsTheDefaults) {
   EXPECT_EQ(c.limits.box_y, d.limits.box_y);
   EXPECT_EQ(c.limits.max_speed, d.limits.max_speed);
   EXPECT_EQ(c.host, d.host);
+  EXPECT_EQ(c.perception.camera.fx, d.perception.camera.fx);
+  EXPECT_EQ(c.perception.camera.position, d.perception.camera.position);
+  EXPECT_EQ(c.perception.camera.rotation, d.perception.camera.rotation);
+  EXPECT_EQ(c.perception.max_table_rms, d.perception.max_table_rms);
   EXPECT_EQ(validate(d), "");
+}
+
+TEST(RobotConfigTest, ACameraThatCannotSeeTheTableIsRefused) {
+  const std::string up = error_of("perception:\n  camera:\n    rotation: [0, 0, 0]\n");
+  EXPECT_NE(up.find("r.yaml:"), std::string::npos) << up;
+  EXPECT_NE(up.find("perception.camera"), std::string::npos) << up;
+  EXPECT_NE(up.find("look down"), std::string::npos) << up;
+  EXPECT_NE(error_of("perception:\n  camera:\n    distortion: [0, 0, 0]\n").find("list of 5"), std::string::npos);
+  EXPECT_NE(error_of("perception:\n  camera:\n    cx: 5000\n").find("principal point"), std::string::npos);
 }
 
 TEST(RobotConfigTest, AnUnknownKeyNamesFileLineAndTheNearestKey) {

@@ -9,6 +9,8 @@
 #include <array>
 #include <string>
 
+#include "flatslide/camera_model.h"
+
 namespace flatslide {
 
 // The table frame's origin and yaw in the base frame (calibration):
@@ -52,8 +54,16 @@ struct SafetyLimits {
   double max_deviation = 0.01;  // m
 };
 
+// The top camera and what perception accepts.
+struct PerceptionConfig {
+  CameraModel camera;             // intrinsics, distortion, pose in the table frame (calibration)
+  double max_table_rms = 0.003;   // m, the table homography's largest residual
+  double settle = 0.5;            // s, wait after a slide before the next image
+};
+
 struct RobotConfig {
   TableInBase table;
+  PerceptionConfig perception;
   MotionConfig motion;
   SafetyLimits limits;
   std::string host = "192.168.1.10";  // the UR controller

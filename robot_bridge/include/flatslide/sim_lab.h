@@ -19,6 +19,8 @@
 
 namespace flatslide {
 
+inline constexpr double kSimStateTimeout = 1.0;  // s, the watchdog's stream timeout in the lab
+
 class SimLab : public Camera, public Arm {
  public:
   // `time_scale`: the fake tool moves this many times faster than

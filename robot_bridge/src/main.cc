@@ -1,0 +1,213 @@
+// robot_bridge: drives the UR3 from camera images with a trained policy (or
+// the scripted expert), or runs the same loop in the simulated lab. See
+// --help and docs/robot_bridge.md.
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flatslide/app_config.h"
+#include "flatslide/bridge_episode.h"
+#include "flatslide/bridge_log.h"
+#include "flatslide/camera_sources.h"
+#include "flatslide/cli.h"
+#include "flatslide/expert.h"
+#include "flatslide/live_weights.h"
+#include "flatslide/process.h"
+#include "flatslide/process_main.h"
+#include "flatslide/scene_file.h"
+#include "flatslide/sim_lab.h"
+#include "flatslide/train_settings.h"
+
+namespace flatslide {
+namespace {
+
+struct Args {
+  ProcessArgs process;  // --config, --train-config, --cluster-config, --run-dir, --domain
+  std::string robot_config, objects, checkpoint, camera;
+  bool expert = false, live = false, sim = false, repeat = false, dry_run = false, step = false, pictures = true;
+  std::vector<std::string> suites = {"r3", "r6", "r9"};
+  int episodes = 20;
+  double time_scale = 8;
+};
+
+constexpr const char* kDescription =
+    "One episode on the UR3 (--camera and robot.yaml's controller), or with --sim\n"
+    "episodes of the suites' scenes in the simulated lab (MuJoCo world, simulated\n"
+    "camera, fake UR controller on loopback TCP). The policy: a trainer checkpoint's\n"
+    "agent (its run's train.yaml), the learner's weights topic (--live, newest\n"
+    "weights between episodes) or --expert. Every step goes to\n"
+    "RUN_DIR/bridge/steps.jsonl (and pictures). Last line: one JSON object.";
+
+void declare(cli::Parser& p, Args& a) {
+  add_process_flags(p, a.process);
+  p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the policy's weights (settings: the run's train.yaml)");
+  p.option("--live", a.live, "0|1", "the learner's weights topic instead (cluster.yaml's transport)");
+  p.option("--expert", a.expert, "0|1", "act with the scripted expert instead");
+  p.option("--repeat", a.repeat, "0|1", "--sim: go through the suites again until stopped");
+  p.option("--sim", a.sim, "0|1", "the simulated lab instead of the robot");
+  p.option("--suites", a.suites, "r3,r6,...", "--sim: the suites (deploy/suites/<name>.yaml)");
+  p.option("--episodes", a.episodes, "N", "--sim: episodes per suite (their first scenes)").min(1);
+  p.option("--time-scale", a.time_scale, "X", "--sim: the fake arm moves X times faster than commanded");
+  p.option("--camera", a.camera, "N|PATH", "the robot's camera: /dev/videoN, an image file or a folder of them");
+  p.option("--dry-run", a.dry_run, "0|1", "perceive, decide and draw the planned path; send nothing");
+  p.option("--step", a.step, "0|1", "ask at the terminal before each path is sent");
+  p.option("--pictures", a.pictures, "0|1", "write each step's pictures to RUN_DIR");
+  p.option("--robot-config", a.robot_config, "FILE", "the robot").shows_default("deploy/config/robot.yaml");
+  p.option("--objects", a.objects, "FILE", "the object catalogue").shows_default("deploy/config/objects.yaml");
+}
+
+constexpr const char* kWho = "robot_bridge";
+
+struct Acting {
+  std::unique_ptr<Agent> agent;
+  ScriptedExpert expert;
+  Actor actor;
+  std::unique_ptr<transport::Node> node;
+  std::unique_ptr<LiveWeights> live;
+
+  // Before each episode: the newest live weights (never mid-motion).
+  void refresh() {
+    if (!live) return;
+    std::vector<std::string> refused;
+    const uint64_t before = live->version();
+    const uint64_t v = before == 0 ? live->wait_first(std::chrono::seconds(120), refused) : live->refresh(refused);
+    for (const std::string& r : refused) log_line(kWho, r);
+    if (v == 0) throw std::runtime_error("no weights on the weights topic within 120 s");
+    if (v != before) log_line(kWho, "acting on weights v" + std::to_string(v));
+  }
+};
+
+void load_actor(const Args& a, ClusterSettings& s, Acting& out) {
+  if (int(a.expert) + int(a.live) + int(!a.checkpoint.empty()) != 1) {
+    throw std::invalid_argument("give one of --checkpoint RUN/checkpoint, --live 1 and --expert 1");
+  }
+  if (a.expert) {
+    out.actor = policy_actor(out.expert);
+    return;
+  }
+  if (!a.checkpoint.empty()) {
+    s.train = load_train_settings(checkpoint_train_settings_path(a.checkpoint, a.process.train_config));
+  }
+  out.agent = make_configured_agent(s);
+  if (a.live) {
+    out.node = std::make_unique<transport::Node>(s.cluster.transport, kWho);
+    out.live = std::make_unique<LiveWeights>(out.node->weights_reader(), *out.agent);
+  } else {
+    out.agent->load(std::filesystem::path(a.checkpoint) / "agent");
+  }
+  out.actor = agent_actor(*out.agent);
+}
+
+bool ask_operator(const std::string& action) {
+  std::printf("%s -- send it? [y/N] ", action.c_str());
+  std::fflush(stdout);
+  std::string answer;
+  std::getline(std::cin, answer);
+  return answer == "y" || answer == "Y" || answer == "yes";
+}
+
+std::string line_of(const std::string& suite, int n, int wins, int actions, const std::map<std::string, int>& ends) {
+  char b[160];
+  std::snprintf(b, sizeof b, "%s: %d episodes, success %.1f%%, actions %.2f;", suite.c_str(), n,
+                n ? 100.0 * wins / n : 0.0, n ? double(actions) / n : 0.0);
+  std::string line = b;
+  for (const auto& [end, count] : ends) line += " " + end + " " + std::to_string(count);
+  return line;
+}
+
+std::string run_suites(const Args& a, const BridgeSetup& setup, Acting& acting, SimLab& lab, BridgeLog& log) {
+  SlideEnv twin(setup.env);
+  std::string json;
+  for (const std::string& suite : a.suites) {
+    const Suite s = load_suite_file(repository_root() + "/deploy/suites/" + suite + ".yaml");
+    const int n = std::min<int>(a.episodes, static_cast<int>(s.scenes.size()));
+    int wins = 0, actions = 0;
+    std::map<std::string, int> ends;
+    for (int i = 0; i < n && !stop_requested(); ++i) {
+      const std::string name = suite + "_" + std::to_string(i);
+      acting.refresh();
+      if (!lab.ready()) {  // the lab's operator resets the watchdog between episodes
+        log_line(kWho, "the watchdog was latched; reset for " + name);
+        lab.reset_watchdog();
+      }
+      const ObjectCatalogue& c = lab.reset(s.scenes[i]);
+      const EpisodeReport r = run_bridge_episode(lab, lab, acting.actor, twin, c, setup, name, &log);
+      log.episode(name, r);
+      wins += r.success;
+      actions += r.actions;
+      ++ends[r.end];
+    }
+    std::printf("%s\n", line_of(suite, n, wins, actions, ends).c_str());
+    char b[128];
+    std::snprintf(b, sizeof b, "%s\"success_%s\": %.1f, \"actions_%s\": %.2f", json.empty() ? "" : ", ",
+                  suite.c_str(), 100.0 * wins / n, suite.c_str(), double(actions) / n);
+    json += b;
+    log_line(kWho, line_of(suite, n, wins, actions, ends));
+  }
+  return json;
+}
+
+int run_sim(const Args& a, const BridgeSetup& setup, Acting& acting, const ObjectCatalogue& lab_tags, BridgeLog& log) {
+  SimLab lab(setup.env, setup.robot, setup.camera, lab_tags.table_tags, a.time_scale);
+  std::string json;
+  do {
+    json = run_suites(a, setup, acting, lab, log);
+  } while (a.repeat && !stop_requested());
+  std::printf("{%s}\n", json.c_str());
+  return 0;
+}
+
+int run_robot(const Args& a, const BridgeSetup& setup, Acting& acting, const ObjectCatalogue& catalogue,
+              BridgeLog& log) {
+  if (a.camera.empty()) throw std::invalid_argument("give --camera N (/dev/videoN), an image file or a folder");
+  std::unique_ptr<Camera> camera;
+  const bool index = a.camera.find_first_not_of("0123456789") == std::string::npos;
+  if (index) camera = std::make_unique<V4l2Camera>(std::stoi(a.camera), setup.camera);
+  else camera = std::make_unique<FileCamera>(a.camera, setup.camera);
+  UrArm arm(setup.robot);  // connects at the first path: a dry run never does
+  SlideEnv twin(setup.env);
+  acting.refresh();
+  const EpisodeReport r = run_bridge_episode(*camera, arm, acting.actor, twin, catalogue, setup, "episode", &log);
+  log.episode("episode", r);
+  std::printf("episode: %s after %d actions: %s\n", r.end.c_str(), r.actions, r.reason.c_str());
+  std::printf("{\"success\": %s, \"actions\": %d, \"end\": \"%s\"}\n", r.success ? "true" : "false", r.actions,
+              r.end.c_str());
+  return r.success || r.end == "dry_run" ? 0 : 1;
+}
+
+int run(const Args& a) {
+  install_stop_handlers();
+  ClusterSettings settings = load_process_settings(a.process);
+  const AppConfig& app = settings.app;
+  const RobotConfig robot = load_robot_config(a.robot_config.empty() ? default_robot_config_path() : a.robot_config);
+  const ObjectCatalogue catalogue =
+      load_catalogue(a.objects.empty() ? repository_root() + "/deploy/config/objects.yaml" : a.objects);
+  Acting acting;
+  load_actor(a, settings, acting);
+  BridgeSetup setup;
+  setup.env = {app.sim, app.task, app.reward};
+  setup.table = app.table;
+  setup.robot = robot;
+  setup.camera = robot.perception.camera;
+  setup.max_rms_m = robot.perception.max_table_rms;
+  setup.mode = a.dry_run ? BridgeMode::kDryRun : a.step ? BridgeMode::kStep : BridgeMode::kAutomatic;
+  setup.confirm = ask_operator;
+  setup.seed = app.seed;
+  BridgeLog log(settings.cluster.run_dir + "/bridge", a.pictures);
+  log_line(kWho, "logging to " + log.dir());
+  return a.sim ? run_sim(a, setup, acting, catalogue, log) : run_robot(a, setup, acting, catalogue, log);
+}
+
+}  // namespace
+}  // namespace flatslide
+
+int main(int argc, char** argv) {
+  using namespace flatslide;
+  Args a;
+  cli::Parser p("robot_bridge", kDescription);
+  declare(p, a);
+  return cli::run_main(p, argc, argv, [&] { return run(a); });
+}
