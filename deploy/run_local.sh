@@ -14,18 +14,20 @@
 # deploy/config/'s) into RUN_DIR/config/, and every process, restarts and
 # --resume included, reads those copies, so editing deploy/config/ during a
 # run changes nothing in it. With --resume, a file given replaces its copy.
+# --bridge sim also runs the robot bridge in the simulated lab on the live
+# weights (suites r3, r6, r9 over and over; RUN_DIR/bridge/steps.jsonl).
 #
 #   deploy/run_local.sh --actors 2 [--resume] [--run-dir DIR] [--domain N]
 #                       [--duration SECONDS] [--no-evaluator] [--no-build] [--demos-first]
-#                       [--config F] [--train-config F] [--cluster-config F]
+#                       [--config F] [--train-config F] [--cluster-config F] [--bridge sim]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
 
-actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 demos_first=0
+actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 demos_first=0 bridge=""
 declare -A given=()
-usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --actors) actors=$2; shift 2 ;;
@@ -39,11 +41,13 @@ while [ $# -gt 0 ]; do
     --config) given[world]=$2; shift 2 ;;
     --train-config) given[train]=$2; shift 2 ;;
     --cluster-config) given[cluster]=$2; shift 2 ;;
+    --bridge) bridge=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$actors" in ''|*[!0-9]*) echo "run_local.sh: --actors needs a number" >&2; exit 2 ;; esac
+case "$bridge" in ''|sim) ;; *) echo "run_local.sh: --bridge takes 'sim' (the real robot: build/robot_bridge/robot_bridge --live 1)" >&2; exit 2 ;; esac
 [ "$build" = 1 ] && "$here/setup.sh" >/dev/null
 cd "$root"
 for f in "${given[@]}"; do
@@ -92,6 +96,7 @@ start replay "$build_dir/replay/replay" $resume
 start learner "$build_dir/learner/learner" $resume
 for ((i = 0; i < actors; i++)); do start "actor$i" "$build_dir/actor/actor" --id "$i"; done
 [ "$evaluator" = 1 ] && start evaluator nice -n 10 "$build_dir/evaluator/evaluator"
+[ "$bridge" = sim ] && start bridge nice -n 10 "$build_dir/robot_bridge/robot_bridge" --sim 1 --live 1 --repeat 1 --pictures 0
 "$build_dir/tools/monitor" "${common[@]}" 2> >(tee -a "$run_dir/logs/monitor.log" >&2) &
 monitor=$!
 echo "run_local.sh: $actors actors, run dir $run_dir, logs in $run_dir/logs (Ctrl-C stops)" >&2

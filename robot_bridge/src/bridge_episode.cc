@@ -47,6 +47,7 @@ EpisodeReport run_bridge_episode(Camera& camera, Arm& arm, const Actor& act, Sli
   EpisodeReport r;
   const TableSpec& table = setup.table;
   for (int step = 0;; ++step) {
+    if (setup.stop && setup.stop()) return ended(r, "stopped", "stop requested");
     StepRecord rec;
     rec.episode = episode;
     rec.step = step;

@@ -195,6 +195,7 @@ int run(const Args& a) {
   setup.max_rms_m = robot.perception.max_table_rms;
   setup.mode = a.dry_run ? BridgeMode::kDryRun : a.step ? BridgeMode::kStep : BridgeMode::kAutomatic;
   setup.confirm = ask_operator;
+  setup.stop = stop_requested;
   setup.seed = app.seed;
   BridgeLog log(settings.cluster.run_dir + "/bridge", a.pictures);
   log_line(kWho, "logging to " + log.dir());

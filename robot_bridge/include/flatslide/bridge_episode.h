@@ -34,12 +34,14 @@ struct BridgeSetup {
   // kStep: shown the planned action, returns true to send it.
   std::function<bool(const std::string& action)> confirm;
   uint64_t seed = 1;          // the twin's random draws (greedy acting needs none)
+  // Asked before each step (never mid-motion); true ends the episode ("stopped").
+  std::function<bool()> stop;
 };
 
 struct EpisodeReport {
   bool success = false;
   int actions = 0;          // paths sent to the arm
-  std::string end;          // success, step_limit, fell, perception, refused, motion, dry_run, operator
+  std::string end;          // success, step_limit, fell, perception, refused, motion, dry_run, operator, stopped
   std::string reason;       // what happened, for the log
 };
 

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# deploy/run_local.sh --bridge sim: the robot bridge runs in the simulated
+# lab beside training, on the live weights: it logs the version it acts on
+# and finishes episodes into RUN_DIR/bridge/steps.jsonl; TERM stops it with
+# the rest (exit 0).
+#   tests/robot_bridge/bridge_live_test.sh BUILD_DIR
+set -uo pipefail
+build=${1:?usage: bridge_live_test.sh BUILD_DIR}
+root=$(cd "$(dirname "$0")/../.." && pwd)
+id=$$
+domain=$((1 + (id + 57) % 232))
+dir=$(mktemp -d /tmp/flatslide_bridge_live.XXXXXX)
+fail() { echo "bridge_live_test: FAILED: $*"; tail -n 20 "$dir/run/logs/bridge.log" "$dir/run_local.log" 2>/dev/null; exit 1; }
+cleanup() {
+  [ -n "${run_local:-}" ] && kill -TERM "$run_local" 2>/dev/null && wait "$run_local" 2>/dev/null
+  pkill -9 -f "$dir/" 2>/dev/null
+  rm -rf "$dir"
+}
+trap cleanup EXIT
+cat >"$dir/cluster.yaml" <<YAML
+run_dir: "$dir/run"
+transport: {domain_id: $domain, topic_prefix: "bridgelive$id"}
+replay: {demo_episodes: 4, demo_file: "", samples_per_insert: 8, tolerance: 256, min_size_to_sample: 64}
+learner: {batch_size: 32, publish_every_updates: 10, checkpoint_every_updates: 0}
+YAML
+FLATSLIDE_BUILD_DIR=$build "$root/deploy/run_local.sh" --actors 1 --no-build --no-evaluator --bridge sim \
+  --cluster-config "$dir/cluster.yaml" >"$dir/run_local.log" 2>&1 &
+run_local=$!
+for _ in $(seq 120); do
+  grep -q '"type": "episode"' "$dir/run/bridge/steps.jsonl" 2>/dev/null && break
+  sleep 1
+done
+grep -q '"type": "episode"' "$dir/run/bridge/steps.jsonl" 2>/dev/null || fail "no bridge episode within 120 s"
+grep -q 'acting on weights v[0-9]' "$dir/run/logs/bridge.log" || fail "the bridge never took live weights"
+grep -m 1 'acting on weights' "$dir/run/logs/bridge.log"
+grep -m 1 '"type": "episode"' "$dir/run/bridge/steps.jsonl"
+kill -TERM "$run_local"
+wait "$run_local"
+status=$?
+run_local=""
+[ "$status" = 0 ] || fail "run_local.sh exited with $status after TERM"
+echo "bridge_live_test: passed"
