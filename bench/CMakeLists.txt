@@ -37,7 +37,7 @@ endif()
 
 if(TARGET flatslide_robot_bridge)
   add_executable(perception_bench perception_bench.cc)
-  target_link_libraries(perception_bench PRIVATE flatslide_cli flatslide_robot_bridge flatslide_masks
+  target_link_libraries(perception_bench PRIVATE flatslide_cli flatslide_robot_bridge flatslide_masks flatslide_trainer
     flatslide_config opencv_imgcodecs opencv_imgproc flatslide_warnings)
   flatslide_help_test(perception_bench)
 endif()

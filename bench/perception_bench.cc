@@ -3,7 +3,9 @@
 // (noise, blur, dim and bright light). Figures: tag pose errors against the
 // rendered truth, the share of object tags found, the IoU of the image's
 // own object mask against the true footprints (1 mm top view of the camera
-// region), and the time from image to perceived scene. See --help.
+// region), the time from image to perceived scene, and from image to the
+// first URScript program (perceive, decide through the twin, plan, check).
+// See --help.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,7 +19,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "flatslide/app_config.h"
+#include "flatslide/bridge_policy.h"
 #include "flatslide/cli.h"
+#include "flatslide/expert.h"
+#include "flatslide/motion_safety.h"
+#include "flatslide/tool_path.h"
+#include "flatslide/train_settings.h"
+#include "flatslide/urscript.h"
 #include "flatslide/image_masks.h"
 #include "flatslide/masks.h"
 #include "flatslide/perception.h"
@@ -33,6 +41,37 @@ struct Options {
   std::string png;          // "": no pictures
   uint64_t seed = 1;        // the degradations' noise
   double plane = 1.0;       // the top view's plane, as a fraction of the scene's mean object thickness
+  std::string checkpoint;   // the deciding policy; "" = the scripted expert
+};
+
+// What turns a perceived scene into the first program: the policy through
+// its twin, the tool path, the safety check, the URScript.
+struct Commander {
+  AppConfig app = load_app_config(default_app_config_path());
+  RobotConfig robot;
+  SlideEnv twin{EnvConfig{app.sim, app.task, app.reward}};
+  ScriptedExpert expert;
+  std::unique_ptr<Agent> agent;
+  Actor actor;
+
+  explicit Commander(const std::string& checkpoint) {
+    if (checkpoint.empty()) {
+      actor = policy_actor(expert);
+      return;
+    }
+    const TrainSettings s = load_train_settings(checkpoint_train_settings_path(checkpoint, ""));
+    agent = make_agent(s.agent_config(), s.observation, app.sim.workspace, app.task, app.sim.primitive);
+    agent->load(std::filesystem::path(checkpoint) / "agent");
+    actor = agent_actor(*agent);
+  }
+  // True when a program came out (false: refused or nothing to do).
+  bool command(const PerceivedScene& seen) {
+    const Decision d = decide(twin, actor, seen, 1);
+    if (!d.ok) return false;
+    const ToolPath path = plan_tool_path(seen.scene, seen.states, app.sim, robot.motion, d.slide);
+    if (!path.plan.ok || !check_path(path, robot).empty()) return false;
+    return !urscript_for(path, robot).script.empty();
+  }
 };
 
 const char* const kConditions[] = {"clean", "noise", "blur", "dim", "bright"};
@@ -58,7 +97,7 @@ cv::Mat degrade(const cv::Mat& clean, const std::string& condition, cv::RNG& rng
 }
 
 struct Figures {
-  std::vector<double> position_mm, yaw_deg, iou, latency_ms;
+  std::vector<double> position_mm, yaw_deg, iou, latency_ms, command_ms;
   int tags = 0, found = 0;
 };
 
@@ -103,7 +142,8 @@ double mean_thickness(const Scene& s) {
 }
 
 void run_scene(const Scene& scene, const ObjectCatalogue& lab, const CameraModel& camera, const Options& o,
-               const std::string& name, std::map<std::string, Figures>& figures, cv::RNG& rng) {
+               const std::string& name, std::map<std::string, Figures>& figures, cv::RNG& rng,
+               Commander& commander) {
   const ObjectCatalogue c = catalogue_for_scene(scene, lab.table_tags);
   SimCamera sim(camera, camera_setup(c, scene.table));
   std::vector<ObjectState> states(scene.objects.size());
@@ -119,6 +159,9 @@ void run_scene(const Scene& scene, const ObjectCatalogue& lab, const CameraModel
     const auto t0 = std::chrono::steady_clock::now();
     const Perception p = perceive(image, camera, c, scene.table, 0.003);
     f.latency_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (p.ok() && commander.command(p.scene)) {
+      f.command_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
     if (!p.table.ok()) {
       f.tags += static_cast<int>(scene.objects.size());
       continue;
@@ -139,10 +182,11 @@ int run(const Options& o) {
   const CameraModel camera;
   std::map<std::string, Figures> figures;
   cv::RNG rng(o.seed);
+  Commander commander(o.checkpoint);
   for (const std::string& suite : o.suites) {
     const Suite s = load_suite_file(repository_root() + "/deploy/suites/" + suite + ".yaml");
     const int n = std::min<int>(o.scenes, static_cast<int>(s.scenes.size()));
-    for (int i = 0; i < n; ++i) run_scene(s.scenes[i], lab, camera, o, suite + "_" + std::to_string(i), figures, rng);
+    for (int i = 0; i < n; ++i) run_scene(s.scenes[i], lab, camera, o, suite + "_" + std::to_string(i), figures, rng, commander);
     std::printf("%s: %d scenes\n", suite.c_str(), n);
   }
   Figures all;
@@ -153,7 +197,7 @@ int run(const Options& o) {
                 condition, f.found, f.tags, mean(f.position_mm), percentile(f.position_mm, 0.95),
                 percentile(f.yaw_deg, 0.95), mean(f.iou), percentile(f.latency_ms, 0.5));
     for (auto [to, from] : {std::pair{&all.position_mm, &f.position_mm}, {&all.yaw_deg, &f.yaw_deg},
-                            {&all.latency_ms, &f.latency_ms}}) {
+                            {&all.latency_ms, &f.latency_ms}, {&all.command_ms, &f.command_ms}}) {
       to->insert(to->end(), from->begin(), from->end());
     }
     all.tags += f.tags;
@@ -162,11 +206,13 @@ int run(const Options& o) {
   const Figures& clean = figures["clean"];
   std::printf("{\"position_error_mm_mean\": %.3f, \"position_error_mm_p95\": %.3f, \"yaw_error_deg_p95\": %.3f, "
               "\"mask_iou\": %.4f, \"tag_detection_rate\": %.4f, \"perceive_ms_p50\": %.2f, \"perceive_ms_p99\": %.2f, "
-              "\"position_error_mm_p95_clean\": %.3f, \"tag_detection_rate_clean\": %.4f, \"images\": %zu}\n",
+              "\"position_error_mm_p95_clean\": %.3f, \"tag_detection_rate_clean\": %.4f, \"images\": %zu, "
+              "\"latency_ms_p50\": %.2f, \"latency_ms_p99\": %.2f, \"commands\": %zu}\n",
               mean(all.position_mm), percentile(all.position_mm, 0.95), percentile(all.yaw_deg, 0.95), mean(clean.iou),
               all.tags ? double(all.found) / all.tags : 0.0, percentile(all.latency_ms, 0.5),
               percentile(all.latency_ms, 0.99), percentile(clean.position_mm, 0.95),
-              clean.tags ? double(clean.found) / clean.tags : 0.0, all.latency_ms.size());
+              clean.tags ? double(clean.found) / clean.tags : 0.0, all.latency_ms.size(),
+              percentile(all.command_ms, 0.5), percentile(all.command_ms, 0.99), all.command_ms.size());
   return 0;
 }
 
@@ -184,6 +230,7 @@ int main(int argc, char** argv) {
   p.option("--scenes", o.scenes, "N", "scenes per suite").min(1);
   p.option("--png", o.png, "DIR", "also write the images and image masks there (the folder must exist)");
   p.option("--seed", o.seed, "N", "seed of the image noise");
+  p.option("--checkpoint", o.checkpoint, "RUN/checkpoint", "the policy deciding for the latency figures (default: the scripted expert)");
   p.option("--plane", o.plane, "F", "the mask's top view on the plane F x the mean object thickness above the table");
   return cli::run_main(p, argc, argv, [&] { return run(o); });
 }
