@@ -29,6 +29,13 @@ std::string describe(const Decision& d, const PerceivedScene& s) {
 
 // After an action, an object no longer seen or with its centroid off the
 // table has fallen (or is falling); before any, it is a perception problem.
+// A camera's sensor noise changes every pixel's value somewhere between
+// two frames: an image identical to the one before a slide is a frozen
+// camera or a stale frame, never the table after the slide.
+bool same_image(const cv::Mat& a, const cv::Mat& b) {
+  return !a.empty() && a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
 bool left_the_table(const Perception& p, int step) {
   if (step == 0 || !p.table.ok()) return false;
   for (const std::string& problem : p.scene.problems) {
@@ -46,12 +53,16 @@ EpisodeReport run_bridge_episode(Camera& camera, Arm& arm, const Actor& act, Sli
                                  const std::string& episode, BridgeLog* log) {
   EpisodeReport r;
   const TableSpec& table = setup.table;
+  cv::Mat before_action;  // the image the last slide was decided on
   for (int step = 0;; ++step) {
     if (setup.stop && setup.stop()) return ended(r, "stopped", "stop requested");
     StepRecord rec;
     rec.episode = episode;
     rec.step = step;
     const cv::Mat image = camera.capture();
+    if (same_image(before_action, image)) {
+      return ended(r, "perception", "the image did not change after the slide: a frozen camera or a stale frame");
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const Perception p = perceive(image, setup.camera, catalogue, table, setup.max_rms_m);
     rec.perceive_ms = ms_since(t0);
@@ -86,6 +97,7 @@ EpisodeReport run_bridge_episode(Camera& camera, Arm& arm, const Actor& act, Sli
     }
     if (!arm.ready()) return finish("motion", "the arm's watchdog is latched; an operator must reset it");
     const MotionOutcome out = arm.execute(path);
+    before_action = image;
     ++r.actions;
     rec.outcome = out.completed ? "sent" : "motion: " + out.reason;
     if (log) log->step(rec);

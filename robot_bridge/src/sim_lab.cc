@@ -41,34 +41,38 @@ const ObjectCatalogue& SimLab::reset(const Scene& scene) {
 
 cv::Mat SimLab::capture() {
   if (!sim_camera_) throw std::runtime_error("sim lab: capture before reset");
-  return sim_camera_->render(world_.states());
+  cv::Mat image = sim_camera_->render(world_.states()), noisy;
+  // A sensor's noise, std 2 grey levels (seeded: the same run twice gives
+  // the same images).
+  cv::Mat noise(image.size(), CV_16SC3);
+  noise_.fill(noise, cv::RNG::NORMAL, 0, kSensorNoise);
+  image.convertTo(noisy, CV_16SC3);
+  noisy += noise;
+  noisy.convertTo(image, CV_8UC3);
+  return image;
 }
 
 SlideAction SimLab::traced_slide(const std::vector<std::array<double, 3>>& trace_base) const {
-  SlideAction none{-1, 0, 0};
-  if (trace_base.empty()) return none;
   std::vector<std::array<double, 3>> trace;
-  double low = 1e9;
-  for (const auto& p : trace_base) {
-    trace.push_back(to_table(p, robot_.table));
-    low = std::min(low, trace.back()[2]);
-  }
-  // The drag: the stretch within 1 mm of the lowest point.
-  size_t first = trace.size(), last = 0;
-  for (size_t i = 0; i < trace.size(); ++i) {
-    if (trace[i][2] > low + 0.001) continue;
-    first = std::min(first, i);
-    last = i;
-  }
-  const Vec2 a{trace[first][0], trace[first][1]}, b{trace[last][0], trace[last][1]};
+  for (const auto& p : trace_base) trace.push_back(to_table(p, robot_.table));
   const std::vector<ObjectState>& states = world_.states();
-  for (size_t k = 0; k < states.size(); ++k) {
-    const ObjectSpec& o = world_.scene().objects[k];
-    if (states[k].fell || low >= o.shape.thickness) continue;  // the tool stayed above its top
-    if (inner_clearance_convex(world_footprint(o.shape, states[k].pose), a) <= 0) continue;
-    return {static_cast<int>(k), norm(b - a), std::atan2(b.y - a.y, b.x - a.x)};
+  // Contact begins at the first sample below the top of an object it is
+  // over (the tool may still be descending as the drag starts: the next
+  // move is sent 2 mm before a move's end) and lasts while the tool stays
+  // below that top.
+  for (size_t i = 0; i < trace.size(); ++i) {
+    const Vec2 a{trace[i][0], trace[i][1]};
+    for (size_t k = 0; k < states.size(); ++k) {
+      const ObjectSpec& o = world_.scene().objects[k];
+      if (states[k].fell || trace[i][2] >= o.shape.thickness) continue;
+      if (inner_clearance_convex(world_footprint(o.shape, states[k].pose), a) <= 0) continue;
+      size_t last = i;
+      while (last + 1 < trace.size() && trace[last + 1][2] < o.shape.thickness) ++last;
+      const Vec2 b{trace[last][0], trace[last][1]};
+      return {static_cast<int>(k), norm(b - a), std::atan2(b.y - a.y, b.x - a.x)};
+    }
   }
-  return none;
+  return {-1, 0, 0};
 }
 
 MotionOutcome SimLab::execute(const ToolPath& path) {

@@ -58,6 +58,30 @@ TEST_F(SimLoopTest, TheExpertSolvesAnR3SceneThroughCameraAndArm) {
   EXPECT_EQ(lines, r.actions + 2);  // each step sent, the final judgement, the episode
 }
 
+// Returns the lab's first image at every capture.
+class FrozenCamera : public Camera {
+ public:
+  explicit FrozenCamera(Camera& real) : real_(real) {}
+  cv::Mat capture() override {
+    if (frame_.empty()) frame_ = real_.capture();
+    return frame_.clone();
+  }
+
+ private:
+  Camera& real_;
+  cv::Mat frame_;
+};
+
+TEST_F(SimLoopTest, AFrozenCameraIsRefusedAfterTheFirstSlide) {
+  const ObjectCatalogue& c = lab_->reset(scene_);
+  SlideEnv twin(setup_.env);
+  FrozenCamera frozen(*lab_);
+  const EpisodeReport r = run_bridge_episode(frozen, *lab_, policy_actor(expert_), twin, c, setup_, "frozen", nullptr);
+  EXPECT_EQ(r.end, "perception");
+  EXPECT_NE(r.reason.find("did not change"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.actions, 1);
+}
+
 TEST_F(SimLoopTest, DryRunSendsNothing) {
   const ObjectCatalogue& c = lab_->reset(scene_);
   SlideEnv twin(setup_.env);

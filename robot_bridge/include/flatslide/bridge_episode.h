@@ -1,7 +1,8 @@
 // One episode of the bridge: capture, perceive, judge success from the
 // perceived poses, decide (bridge_policy.h), plan the tool path, check it
 // against every safety limit, and act, until success, a fall, the step
-// limit or a refusal. The same loop drives the real lab and the simulated
+// limit or a refusal. An image identical to the one before the last slide
+// (a frozen camera, a stale frame) is refused. The same loop drives the real lab and the simulated
 // one (bridge_io.h). Each step is logged (bridge_log.h).
 #pragma once
 

@@ -3,8 +3,9 @@
 // and a fake UR controller (fake_ur.h) on loopback TCP takes the bridge's
 // URScript through the same UrArm as the real robot. After each path the
 // world slides the object the tool pressed along the drag the tool traced
-// (the trace's lowest stretch: where it pressed, how far and which way it
-// dragged) and settles; the pusher does not follow the tool continuously.
+// (from where the tool first went below the top of the object it was over
+// to where it came up again) and settles; the pusher does not follow the
+// tool continuously. Its images carry a sensor's noise.
 #pragma once
 
 #include <memory>
@@ -20,6 +21,7 @@
 namespace flatslide {
 
 inline constexpr double kSimStateTimeout = 1.0;  // s, the watchdog's stream timeout in the lab
+inline constexpr double kSensorNoise = 2.0;      // grey levels, std of the simulated camera's noise
 
 class SimLab : public Camera, public Arm {
  public:
@@ -52,6 +54,7 @@ class SimLab : public Camera, public Arm {
   std::unique_ptr<UrArm> arm_;
   std::unique_ptr<SimCamera> sim_camera_;
   SlideAction last_slide_;
+  cv::RNG noise_{1};
 };
 
 }  // namespace flatslide
