@@ -11,6 +11,11 @@ uint64_t LiveWeights::refresh(std::vector<std::string>& refused) {
   std::vector<protocol::WeightsPacket> waiting;
   protocol::WeightsPacket p;
   while (reader_.take(p)) waiting.push_back(std::move(p));
+  if (reader_.rejected() > reported_) {  // failed validate(): a bad checksum, a malformed packet
+    refused.push_back(std::to_string(reader_.rejected() - reported_) + " weights packet(s) refused: " +
+                      reader_.last_rejection());
+    reported_ = reader_.rejected();
+  }
   // Newest first; an older packet is tried only when a newer one is refused.
   for (auto it = waiting.rbegin(); it != waiting.rend(); ++it) {
     if (it->version <= version_) break;

@@ -28,6 +28,7 @@ class LiveWeights {
   transport::Reader<protocol::WeightsPacket> reader_;
   Agent& agent_;
   uint64_t version_ = 0;
+  uint64_t reported_ = 0;  // reader rejections already reported
 };
 
 }  // namespace flatslide
