@@ -27,7 +27,6 @@
 #include "flatslide/train_settings.h"
 #include "flatslide/urscript.h"
 #include "flatslide/image_masks.h"
-#include "flatslide/masks.h"
 #include "flatslide/perception.h"
 #include "flatslide/scene_file.h"
 #include "flatslide/sim_world.h"
@@ -123,24 +122,6 @@ void score(const Perception& p, const Scene& truth, Figures& f) {
   }
 }
 
-cv::Mat true_objects(const Scene& scene, const std::vector<ObjectState>& states, const TopView& view) {
-  MaskConfig mc;
-  mc.global_width = view.width;
-  mc.global_height = view.height;
-  WorkspaceConfig ws;
-  ws.camera_region = view.window;
-  MaskRenderer r(mc, ws);
-  GlobalMasks m;
-  r.render_global(scene, states, m);
-  return m.objects;
-}
-
-double mean_thickness(const Scene& s) {
-  double t = 0;
-  for (const ObjectSpec& o : s.objects) t += o.shape.thickness;
-  return s.objects.empty() ? 0 : t / s.objects.size();
-}
-
 void run_scene(const Scene& scene, const ObjectCatalogue& lab, const CameraModel& camera, const Options& o,
                const std::string& name, std::map<std::string, Figures>& figures, cv::RNG& rng,
                Commander& commander) {
@@ -151,8 +132,8 @@ void run_scene(const Scene& scene, const ObjectCatalogue& lab, const CameraModel
   const cv::Mat clean = sim.render(states);
   TopView view;
   view.window = WorkspaceConfig{}.camera_region;
-  view.plane_z = o.plane * mean_thickness(scene);
-  const cv::Mat truth_mask = true_objects(scene, states, view);
+  view.plane_z = o.plane * mean_top(scene);
+  const cv::Mat truth_mask = footprint_mask(scene, states, view);
   for (const char* condition : kConditions) {
     const cv::Mat image = degrade(clean, condition, rng);
     Figures& f = figures[condition];

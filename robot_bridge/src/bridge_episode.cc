@@ -68,6 +68,7 @@ EpisodeReport run_bridge_episode(Camera& camera, Arm& arm, const Actor& act, Sli
     rec.perceive_ms = ms_since(t0);
     rec.image = &image;
     rec.perception = &p;
+    rec.catalogue = &catalogue;
     auto finish = [&](const char* end, std::string why) {
       rec.outcome = end;
       if (log) log->step(rec);

@@ -9,7 +9,6 @@
 
 #include "flatslide/bridge_episode.h"
 #include "flatslide/image_masks.h"
-#include "flatslide/masks.h"
 
 namespace flatslide {
 namespace {
@@ -44,30 +43,22 @@ void draw_path(cv::Mat& img, const Perception& p, const ToolPath& path) {
 
 // The image's object mask | the catalogue poses' mask | both (white),
 // image only (green), catalogue only (magenta).
-cv::Mat mask_picture(const cv::Mat& image, const Perception& p, double* iou) {
+cv::Mat mask_picture(const cv::Mat& image, const Perception& p, const std::vector<TableTag>& table_tags,
+                     double* iou) {
   TopView view;
   view.window = WorkspaceConfig{}.camera_region;
-  double t = 0;
-  for (const ObjectSpec& o : p.scene.scene.objects) t += o.shape.thickness;
-  view.plane_z = p.scene.scene.objects.empty() ? 0 : t / p.scene.scene.objects.size();
+  view.plane_z = mean_top(p.scene.scene);
   const cv::Mat seen = segment_objects(top_view(image, p.table, p.camera_centre, view), view, p.scene.scene.table,
-                                       {});
-  MaskConfig mc;
-  mc.global_width = view.width;
-  mc.global_height = view.height;
-  WorkspaceConfig ws;
-  ws.camera_region = view.window;
-  MaskRenderer r(mc, ws);
-  GlobalMasks m;
-  r.render_global(p.scene.scene, p.scene.states, m);
-  *iou = mask_iou(seen, m.objects);
+                                       table_tags);
+  const cv::Mat expected = footprint_mask(p.scene.scene, p.scene.states, view);
+  *iou = mask_iou(seen, expected);
   cv::Mat both(seen.size(), CV_8UC3, cv::Scalar(0, 0, 0));
   both.setTo(cv::Scalar(0, 200, 0), seen);
-  both.setTo(cv::Scalar(200, 0, 200), m.objects);
-  both.setTo(cv::Scalar(255, 255, 255), seen & m.objects);
+  both.setTo(cv::Scalar(200, 0, 200), expected);
+  both.setTo(cv::Scalar(255, 255, 255), seen & expected);
   cv::Mat a, b, out;
   cv::cvtColor(seen * 255, a, cv::COLOR_GRAY2BGR);
-  cv::cvtColor(m.objects * 255, b, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(expected * 255, b, cv::COLOR_GRAY2BGR);
   cv::hconcat(std::vector<cv::Mat>{a, b, both}, out);
   return out;
 }
@@ -81,22 +72,25 @@ BridgeLog::BridgeLog(const std::string& dir, bool pictures) : dir_(dir), picture
   if (ec || !jsonl_) throw std::runtime_error("bridge log: cannot write to " + dir);
 }
 
-void BridgeLog::pictures(const StepRecord& r) {
+double BridgeLog::pictures(const StepRecord& r) {
   const std::string stem = dir_ + "/" + r.episode + "_step" + std::to_string(r.step);
   cv::Mat img = r.image->clone();
   draw_tags(img, *r.perception);
   if (r.path && r.perception->table.ok()) draw_path(img, *r.perception, *r.path);
   cv::putText(img, r.outcome, {20, 40}, cv::FONT_HERSHEY_SIMPLEX, 1.0, cv::Scalar(0, 0, 255), 2);
   cv::imwrite(stem + ".png", img);
+  double iou = -1;
   if (r.perception->table.ok() && !r.perception->scene.scene.objects.empty()) {
-    double iou = 0;
-    const cv::Mat masks = mask_picture(*r.image, *r.perception, &iou);
+    const std::vector<TableTag> none;
+    const cv::Mat masks = mask_picture(*r.image, *r.perception, r.catalogue ? r.catalogue->table_tags : none, &iou);
     cv::imwrite(stem + "_masks.png", masks);
   }
+  return iou;
 }
 
 void BridgeLog::step(const StepRecord& r) {
   const Perception& p = *r.perception;
+  const double iou = pictures_ ? pictures(r) : -1;
   char b[512];
   std::snprintf(b, sizeof b,
                 "{\"type\": \"step\", \"episode\": %s, \"step\": %d, \"tags\": %zu, \"table_rms_mm\": %.3f, "
@@ -117,8 +111,11 @@ void BridgeLog::step(const StepRecord& r) {
   }
   line += ", \"check\": " + quoted(r.check) + ", \"outcome\": " + quoted(r.outcome);
   if (!p.ok()) line += ", \"problem\": " + quoted(p.error());
+  if (iou >= 0) {
+    std::snprintf(b, sizeof b, ", \"mask_iou\": %.4f", iou);
+    line += b;
+  }
   jsonl_ << line << "}\n" << std::flush;
-  if (pictures_) pictures(r);
 }
 
 void BridgeLog::episode(const std::string& name, const EpisodeReport& r) {

@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "flatslide/masks.h"
+
 namespace flatslide {
 namespace {
 
@@ -91,6 +93,24 @@ cv::Mat segment_objects(const cv::Mat& top, const TopView& view, const TableSpec
   cv::findContours(objects, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   cv::drawContours(objects, outlines, -1, cv::Scalar(1), cv::FILLED);
   return objects;
+}
+
+cv::Mat footprint_mask(const Scene& scene, const std::vector<ObjectState>& states, const TopView& view) {
+  MaskConfig mc;
+  mc.global_width = view.width;
+  mc.global_height = view.height;
+  WorkspaceConfig ws;
+  ws.camera_region = view.window;
+  MaskRenderer r(mc, ws);
+  GlobalMasks m;
+  r.render_global(scene, states, m);
+  return m.objects;
+}
+
+double mean_top(const Scene& scene) {
+  double t = 0;
+  for (const ObjectSpec& o : scene.objects) t += o.shape.thickness;
+  return scene.objects.empty() ? 0 : t / scene.objects.size();
 }
 
 double mask_iou(const cv::Mat& a, const cv::Mat& b) {

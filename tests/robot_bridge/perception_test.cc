@@ -11,7 +11,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "flatslide/image_masks.h"
-#include "flatslide/masks.h"
 #include "flatslide/sim_world.h"
 
 namespace flatslide {
@@ -140,18 +139,6 @@ TEST(PerceptionTest, AHiddenObjectOrTooFewTableTagsIsReported) {
 namespace flatslide {
 namespace {
 
-cv::Mat true_mask(const Scene& s, const TopView& view) {
-  MaskConfig mc;
-  mc.global_width = view.width;
-  mc.global_height = view.height;
-  WorkspaceConfig ws;
-  ws.camera_region = view.window;
-  MaskRenderer r(mc, ws);
-  GlobalMasks m;
-  r.render_global(s, states_of(s), m);
-  return m.objects;
-}
-
 TEST(ImageMasksTest, TheImagesObjectMaskMatchesTheFootprintsInAnyLight) {
   const Scene truth = three_objects();
   const ObjectCatalogue c = catalogue_for_scene(truth, kTableTags);
@@ -162,7 +149,7 @@ TEST(ImageMasksTest, TheImagesObjectMaskMatchesTheFootprintsInAnyLight) {
   TopView view;
   view.window = WorkspaceConfig{}.camera_region;
   view.plane_z = 0.015;  // the objects' mean thickness
-  const cv::Mat expected = true_mask(truth, view);
+  const cv::Mat expected = footprint_mask(truth, states_of(truth), view);
   const cv::Mat top = top_view(image, p.table, p.camera_centre, view);
   const double clean = mask_iou(segment_objects(top, view, truth.table, c.table_tags), expected);
   EXPECT_GT(clean, 0.93);

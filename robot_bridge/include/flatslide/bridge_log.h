@@ -2,7 +2,7 @@
 // (steps.jsonl), and with pictures on, per step the camera image with the
 // tags found and the planned drag drawn (EPISODE_stepN.png), and the
 // image's own object mask beside the catalogue poses' mask, with their IoU
-// (EPISODE_stepN_masks.png).
+// (EPISODE_stepN_masks.png; the IoU goes into the step's JSON line).
 #pragma once
 
 #include <fstream>
@@ -23,6 +23,7 @@ struct StepRecord {
   int step = 0;
   const cv::Mat* image = nullptr;
   const Perception* perception = nullptr;
+  const ObjectCatalogue* catalogue = nullptr;
   const Decision* decision = nullptr;   // null: none was made
   const ToolPath* path = nullptr;       // null: none was planned
   std::string check;                    // check_path's verdict ("" = within every limit)
@@ -39,7 +40,8 @@ class BridgeLog {
   const std::string& dir() const { return dir_; }
 
  private:
-  void pictures(const StepRecord& r);
+  // Writes the step's pictures; the mask IoU, or a negative number when none.
+  double pictures(const StepRecord& r);
   std::string dir_;
   bool pictures_;
   std::ofstream jsonl_;

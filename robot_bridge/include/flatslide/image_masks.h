@@ -14,6 +14,7 @@
 
 #include "flatslide/object_catalogue.h"
 #include "flatslide/scene.h"
+#include "flatslide/task.h"
 #include "flatslide/tag_perception.h"
 
 namespace flatslide {
@@ -38,6 +39,13 @@ cv::Mat top_view(const cv::Mat& image, const TableHomography& h, const cv::Vec3d
 // colour's length (so that it holds under dimmer or brighter light).
 cv::Mat segment_objects(const cv::Mat& top, const TopView& view, const TableSpec& table,
                         const std::vector<TableTag>& table_tags, double min_distance = 0.2);
+
+// The footprints of the objects at `states` in the same top view (CV_8U
+// 0/1, the masks module's pixel rule): the mask the catalogue's poses give.
+cv::Mat footprint_mask(const Scene& scene, const std::vector<ObjectState>& states, const TopView& view);
+
+// The plane of the objects' tops for a top view: their mean thickness (m).
+double mean_top(const Scene& scene);
 
 // |a AND b| / |a OR b| of two 0/1 masks of one size; 1 when both are empty.
 double mask_iou(const cv::Mat& a, const cv::Mat& b);
