@@ -1,7 +1,9 @@
 // robot_bridge: drives the UR3 from camera images with a trained policy (or
 // the scripted expert), or runs the same loop in the simulated lab. See
 // --help and docs/robot_bridge.md.
+#include <atomic>
 #include <cstdio>
+#include <thread>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -67,6 +69,31 @@ struct Acting {
   Actor actor;
   std::unique_ptr<transport::Node> node;
   std::unique_ptr<LiveWeights> live;
+  // With --live, a heartbeat thread: the monitor lists the bridge (an
+  // episode blocks the loop for seconds at a time).
+  std::unique_ptr<Heartbeat> heartbeat;
+  std::atomic<bool> beating{false};
+  std::atomic<uint64_t> episodes{0}, successes{0}, weights_version{0};
+  std::thread beat;
+
+  void start_heartbeat(double period_s) {
+    heartbeat = std::make_unique<Heartbeat>(*node, "bridge", 0, new_incarnation(), period_s);
+    beating = true;
+    beat = std::thread([this] {
+      while (beating) {
+        if (heartbeat->due()) {
+          heartbeat->send({{"weights_version", double(weights_version)}, {"episodes", double(episodes)},
+                           {"successes", double(successes)}},
+                          "");
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    });
+  }
+  ~Acting() {
+    beating = false;
+    if (beat.joinable()) beat.join();
+  }
 
   // Before each episode: the newest live weights (never mid-motion).
   void refresh() {
@@ -77,6 +104,7 @@ struct Acting {
     for (const std::string& r : refused) log_line(kWho, r);
     if (v == 0) throw std::runtime_error("no weights on the weights topic within 120 s");
     if (v != before) log_line(kWho, "acting on weights v" + std::to_string(v));
+    weights_version = v;
   }
 };
 
@@ -95,6 +123,7 @@ void load_actor(const Args& a, ClusterSettings& s, Acting& out) {
   if (a.live) {
     out.node = std::make_unique<transport::Node>(s.cluster.transport, kWho);
     out.live = std::make_unique<LiveWeights>(out.node->weights_reader(), *out.agent);
+    out.start_heartbeat(s.cluster.status_period);
   } else {
     out.agent->load(std::filesystem::path(a.checkpoint) / "agent");
   }
@@ -136,6 +165,8 @@ std::string run_suites(const Args& a, const BridgeSetup& setup, Acting& acting, 
       const ObjectCatalogue& c = lab.reset(s.scenes[i]);
       const EpisodeReport r = run_bridge_episode(lab, lab, acting.actor, twin, c, setup, name, &log);
       log.episode(name, r);
+      ++acting.episodes;
+      acting.successes += r.success;
       wins += r.success;
       actions += r.actions;
       ++ends[r.end];

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # deploy/run_local.sh --bridge sim: the robot bridge runs in the simulated
 # lab beside training, on the live weights: it logs the version it acts on
-# and finishes episodes into RUN_DIR/bridge/steps.jsonl; TERM stops it with
-# the rest (exit 0).
+# and finishes episodes into RUN_DIR/bridge/steps.jsonl, the progress line
+# lists it (its heartbeat); TERM stops it with the rest (exit 0).
 #   tests/robot_bridge/bridge_live_test.sh BUILD_DIR
 set -uo pipefail
 build=${1:?usage: bridge_live_test.sh BUILD_DIR}
@@ -32,7 +32,8 @@ for _ in $(seq 120); do
 done
 grep -q '"type": "episode"' "$dir/run/bridge/steps.jsonl" 2>/dev/null || fail "no bridge episode within 120 s"
 grep -q 'acting on weights v[0-9]' "$dir/run/logs/bridge.log" || fail "the bridge never took live weights"
-grep -m 1 'acting on weights' "$dir/run/logs/bridge.log"
+grep -m 1 "acting on weights" "$dir/run/logs/bridge.log"
+grep -q "bridge0" "$dir/run_local.log" || fail "the progress line does not list the bridge"
 grep -m 1 '"type": "episode"' "$dir/run/bridge/steps.jsonl"
 kill -TERM "$run_local"
 wait "$run_local"
