@@ -8,7 +8,7 @@ add_library(flatslide_robot_bridge
   src/motion_watchdog.cc src/ur_link.cc src/motion_executor.cc src/object_catalogue.cc
   src/tag_perception.cc src/perception.cc src/image_masks.cc src/camera_sources.cc src/sim_world.cc
   src/fake_ur.cc src/sim_lab.cc src/bridge_policy.cc src/bridge_io.cc src/bridge_episode.cc
-  src/bridge_log.cc src/live_weights.cc)
+  src/bridge_log.cc src/live_weights.cc src/sim_suites.cc)
 target_include_directories(flatslide_robot_bridge PUBLIC include)
 # OpenCV's aruco (contrib) detects tag36h11 (DICT_APRILTAG_36h11); calib3d
 # fits the homography and undistorts; videoio reads V4L2 cameras.

@@ -3,11 +3,10 @@
 // --help and docs/robot_bridge.md.
 #include <atomic>
 #include <cstdio>
-#include <thread>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "flatslide/app_config.h"
@@ -19,8 +18,8 @@
 #include "flatslide/live_weights.h"
 #include "flatslide/process.h"
 #include "flatslide/process_main.h"
-#include "flatslide/scene_file.h"
 #include "flatslide/sim_lab.h"
+#include "flatslide/sim_suites.h"
 #include "flatslide/train_settings.h"
 
 namespace flatslide {
@@ -138,55 +137,26 @@ bool ask_operator(const std::string& action) {
   return answer == "y" || answer == "Y" || answer == "yes";
 }
 
-std::string line_of(const std::string& suite, int n, int wins, int actions, const std::map<std::string, int>& ends) {
-  char b[160];
-  std::snprintf(b, sizeof b, "%s: %d episodes, success %.1f%%, actions %.2f;", suite.c_str(), n,
-                n ? 100.0 * wins / n : 0.0, n ? double(actions) / n : 0.0);
-  std::string line = b;
-  for (const auto& [end, count] : ends) line += " " + end + " " + std::to_string(count);
-  return line;
-}
-
-std::string run_suites(const Args& a, const BridgeSetup& setup, Acting& acting, SimLab& lab, BridgeLog& log) {
-  SlideEnv twin(setup.env);
-  std::string json;
-  for (const std::string& suite : a.suites) {
-    const Suite s = load_suite_file(repository_root() + "/deploy/suites/" + suite + ".yaml");
-    const int n = std::min<int>(a.episodes, static_cast<int>(s.scenes.size()));
-    int wins = 0, actions = 0;
-    std::map<std::string, int> ends;
-    for (int i = 0; i < n && !stop_requested(); ++i) {
-      const std::string name = suite + "_" + std::to_string(i);
-      acting.refresh();
-      if (!lab.ready()) {  // the lab's operator resets the watchdog between episodes
-        log_line(kWho, "the watchdog was latched; reset for " + name);
-        lab.reset_watchdog();
-      }
-      const ObjectCatalogue& c = lab.reset(s.scenes[i]);
-      const EpisodeReport r = run_bridge_episode(lab, lab, acting.actor, twin, c, setup, name, &log);
-      log.episode(name, r);
-      ++acting.episodes;
-      acting.successes += r.success;
-      wins += r.success;
-      actions += r.actions;
-      ++ends[r.end];
-    }
-    std::printf("%s\n", line_of(suite, n, wins, actions, ends).c_str());
-    char b[128];
-    std::snprintf(b, sizeof b, "%s\"success_%s\": %.1f, \"actions_%s\": %.2f", json.empty() ? "" : ", ",
-                  suite.c_str(), 100.0 * wins / n, suite.c_str(), double(actions) / n);
-    json += b;
-    log_line(kWho, line_of(suite, n, wins, actions, ends));
-  }
-  return json;
-}
-
 int run_sim(const Args& a, const BridgeSetup& setup, Acting& acting, const ObjectCatalogue& lab_tags, BridgeLog& log) {
   SimLab lab(setup.env, setup.robot, setup.camera, lab_tags.table_tags, a.time_scale);
-  std::string json;
+  SuiteRun run;
+  run.suites = a.suites;
+  run.episodes = a.episodes;
+  run.before_episode = [&acting] { acting.refresh(); };
+  run.say = [](const std::string& line) { log_line(kWho, line); };
+  std::vector<SuiteTally> tallies;
   do {
-    json = run_suites(a, setup, acting, lab, log);
+    tallies = run_sim_suites(lab, acting.actor, setup, run, log);
+    for (const SuiteTally& t : tallies) {
+      acting.episodes += t.episodes;
+      acting.successes += t.successes;
+    }
   } while (a.repeat && !stop_requested());
+  std::string json;
+  for (const SuiteTally& t : tallies) {
+    std::printf("%s\n", t.line().c_str());
+    json += (json.empty() ? "" : ", ") + t.json();
+  }
   std::printf("{%s}\n", json.c_str());
   return 0;
 }
