@@ -6,17 +6,22 @@
 # and draws the learning curve (tools/plot_metrics). Every figure lands in
 # RUN_DIR: eval_r.txt, eval_c.txt (last line JSON: success_, actions_,
 # actions_success_<suite>), tally.txt, curve.png, logs/. --post-only redoes
-# the scoring of a run that is already trained.
+# the scoring of a run that is already trained. --demos-first records the
+# seed's demonstration file before training (run_local.sh --demos-first:
+# cluster.yaml's replay.demo_file, replaced when made for another seed;
+# about 20 minutes on both cores, nothing when it matches), so that every
+# seed starts with all of B_d; without it a seed whose file does not match
+# records B_d while it trains, and seeds are not comparable.
 #
 #   deploy/campaign.sh --seed N [--minutes 120] [--run-dir runs/seedN]
-#                      [--episodes 100] [--post-only]
+#                      [--episodes 100] [--post-only] [--demos-first]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
 
-seed="" minutes=120 run_dir="" episodes=100 post_only=0
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+seed="" minutes=120 run_dir="" episodes=100 post_only=0 demos_first=""
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --seed) seed=$2; shift 2 ;;
@@ -24,6 +29,7 @@ while [ $# -gt 0 ]; do
     --run-dir) run_dir=$2; shift 2 ;;
     --episodes) episodes=$2; shift 2 ;;
     --post-only) post_only=1; shift ;;
+    --demos-first) demos_first=--demos-first; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "campaign.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -43,7 +49,8 @@ if [ "$post_only" = 0 ]; then
   sed -E "s/^seed: *[0-9]+/seed: $seed/" deploy/config/default.yaml >"$run_dir/seed.yaml"
   grep -q "^seed: $seed\b" "$run_dir/seed.yaml" || { echo "campaign.sh: no seed line in default.yaml" >&2; exit 1; }
   "$here/setup.sh" >/dev/null
-  "$here/run_local.sh" --actors 2 --run-dir "$run_dir" --duration $((minutes * 60)) --no-build \
+  # shellcheck disable=SC2086
+  "$here/run_local.sh" --actors 2 --run-dir "$run_dir" --duration $((minutes * 60)) --no-build $demos_first \
     --config "$run_dir/seed.yaml"
 fi
 
