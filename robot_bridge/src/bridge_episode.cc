@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <numbers>
 
 #include "flatslide/bridge_log.h"
 #include "flatslide/motion_safety.h"
@@ -23,12 +24,10 @@ EpisodeReport ended(EpisodeReport r, const char* end, std::string reason) {
 std::string describe(const Decision& d, const PerceivedScene& s) {
   char b[160];
   std::snprintf(b, sizeof b, "slide object %d (tag %d) %.1f cm at %.0f deg", d.slide.object,
-                s.tags.at(d.slide.object), 100 * d.slide.distance, d.slide.angle * 180 / 3.14159265358979);
+                s.tags.at(d.slide.object), 100 * d.slide.distance, d.slide.angle * 180 / std::numbers::pi);
   return b;
 }
 
-// After an action, an object no longer seen or with its centroid off the
-// table has fallen (or is falling); before any, it is a perception problem.
 // A camera's sensor noise changes every pixel's value somewhere between
 // two frames: an image identical to the one before a slide is a frozen
 // camera or a stale frame, never the table after the slide.
@@ -36,6 +35,8 @@ bool same_image(const cv::Mat& a, const cv::Mat& b) {
   return !a.empty() && a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
 }
 
+// After an action, an object no longer seen or with its centroid off the
+// table has fallen (or is falling); before any, it is a perception problem.
 bool left_the_table(const Perception& p, int step) {
   if (step == 0 || !p.table.ok()) return false;
   for (const std::string& problem : p.scene.problems) {
@@ -64,7 +65,8 @@ EpisodeReport run_bridge_episode(Camera& camera, Arm& arm, const Actor& act, Sli
       return ended(r, "perception", "the image did not change after the slide: a frozen camera or a stale frame");
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const Perception p = perceive(image, setup.camera, catalogue, table, setup.max_rms_m);
+    const Perception p = perceive(image, setup.robot.perception.camera, catalogue, table,
+                                  setup.robot.perception.max_table_rms);
     rec.perceive_ms = ms_since(t0);
     rec.image = &image;
     rec.perception = &p;

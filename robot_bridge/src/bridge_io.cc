@@ -1,5 +1,8 @@
 #include "flatslide/bridge_io.h"
 
+#include <chrono>
+#include <thread>
+
 namespace flatslide {
 
 UrArm::UrArm(const RobotConfig& config) : config_(config), watchdog_(config.limits) {}
@@ -7,7 +10,9 @@ UrArm::UrArm(const RobotConfig& config) : config_(config), watchdog_(config.limi
 MotionOutcome UrArm::execute(const ToolPath& path) {
   try {
     if (!link_) link_ = std::make_unique<UrLink>(config_);
-    return execute_path(path, config_, *link_, watchdog_);
+    const MotionOutcome out = execute_path(path, config_, *link_, watchdog_);
+    if (out.completed) std::this_thread::sleep_for(std::chrono::duration<double>(config_.perception.settle));
+    return out;
   } catch (const UrLinkError& e) {
     link_.reset();  // reconnect on the next path
     watchdog_.trip(e.what());

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "flatslide/masks.h"
+#include "flatslide/sim_camera.h"
 
 namespace flatslide {
 namespace {
@@ -15,13 +16,6 @@ namespace {
 cv::Matx33d view_to_table(const TopView& v) {
   const double sx = v.window.width() / v.width, sy = (v.window.y_max - v.window.y_min) / v.height;
   return {sx, 0, v.window.x_min + 0.5 * sx, 0, -sy, v.window.y_max - 0.5 * sy, 0, 0, 1};
-}
-
-// A point on the plane z = h -> the table-plane (z = 0) point on the same
-// camera ray: a scaling about the camera's foot.
-cv::Matx33d plane_to_table(const cv::Vec3d& camera, double h) {
-  const double s = camera[2] / (camera[2] - h);
-  return {s, 0, camera[0] * (1 - s), 0, s, camera[1] * (1 - s), 0, 0, 1};
 }
 
 cv::Vec3b median_colour(const cv::Mat& top, const cv::Mat& area) {
@@ -48,7 +42,7 @@ cv::Mat top_view(const cv::Mat& image, const TableHomography& h, const cv::Vec3d
                  const TopView& view) {
   if (camera[2] <= view.plane_z) throw std::invalid_argument("top_view: the camera is below the plane");
   // view pixel -> plane point -> table-plane point -> image pixel
-  const cv::Matx33d m = h.pixel_to_table.inv() * plane_to_table(camera, view.plane_z) * view_to_table(view);
+  const cv::Matx33d m = h.pixel_to_table.inv() * along_ray(camera, view.plane_z, 0) * view_to_table(view);
   cv::Mat out;
   cv::warpPerspective(image, out, cv::Mat(m), cv::Size(view.width, view.height),
                       cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
@@ -86,7 +80,7 @@ cv::Mat segment_objects(const cv::Mat& top, const TopView& view, const TableSpec
   cv::morphologyEx(objects, objects, cv::MORPH_OPEN, kernel);
   cv::morphologyEx(objects, objects, cv::MORPH_CLOSE, kernel);
   for (const TableTag& t : table_tags) {
-    const double half = (t.size > 0 ? 1.25 * t.size : 0.06) / 2 + 0.003;  // printed square and 3 mm
+    const double half = (t.size > 0 ? kTagPrintMargin * t.size : 0.06) / 2 + 0.003;  // printed square and 3 mm
     fill(objects, view, {t.at.x - half, t.at.x + half, t.at.y - half, t.at.y + half}, 0);
   }
   std::vector<std::vector<cv::Point>> outlines;

@@ -138,19 +138,19 @@ bool ask_operator(const std::string& action) {
 }
 
 int run_sim(const Args& a, const BridgeSetup& setup, Acting& acting, const ObjectCatalogue& lab_tags, BridgeLog& log) {
-  SimLab lab(setup.env, setup.robot, setup.camera, lab_tags.table_tags, a.time_scale);
+  SimLab lab(setup.env, setup.robot, lab_tags.table_tags, a.time_scale);
   SuiteRun run;
   run.suites = a.suites;
   run.episodes = a.episodes;
   run.before_episode = [&acting] { acting.refresh(); };
+  run.after_episode = [&acting](const EpisodeReport& r) {
+    ++acting.episodes;
+    acting.successes += r.success;
+  };
   run.say = [](const std::string& line) { log_line(kWho, line); };
   std::vector<SuiteTally> tallies;
   do {
     tallies = run_sim_suites(lab, acting.actor, setup, run, log);
-    for (const SuiteTally& t : tallies) {
-      acting.episodes += t.episodes;
-      acting.successes += t.successes;
-    }
   } while (a.repeat && !stop_requested());
   std::string json;
   for (const SuiteTally& t : tallies) {
@@ -166,8 +166,8 @@ int run_robot(const Args& a, const BridgeSetup& setup, Acting& acting, const Obj
   if (a.camera.empty()) throw std::invalid_argument("give --camera N (/dev/videoN), an image file or a folder");
   std::unique_ptr<Camera> camera;
   const bool index = a.camera.find_first_not_of("0123456789") == std::string::npos;
-  if (index) camera = std::make_unique<V4l2Camera>(std::stoi(a.camera), setup.camera);
-  else camera = std::make_unique<FileCamera>(a.camera, setup.camera);
+  if (index) camera = std::make_unique<V4l2Camera>(std::stoi(a.camera), setup.robot.perception.camera);
+  else camera = std::make_unique<FileCamera>(a.camera, setup.robot.perception.camera);
   UrArm arm(setup.robot);  // connects at the first path: a dry run never does
   SlideEnv twin(setup.env);
   acting.refresh();
@@ -192,8 +192,6 @@ int run(const Args& a) {
   setup.env = {app.sim, app.task, app.reward};
   setup.table = app.table;
   setup.robot = robot;
-  setup.camera = robot.perception.camera;
-  setup.max_rms_m = robot.perception.max_table_rms;
   setup.mode = a.dry_run ? BridgeMode::kDryRun : a.step ? BridgeMode::kStep : BridgeMode::kAutomatic;
   setup.confirm = ask_operator;
   setup.stop = stop_requested;

@@ -49,10 +49,14 @@ std::string check_move(const ToolMove& m, double object_top, Vec2 base, const Sa
 
 }  // namespace
 
+std::array<double, 3> base_to_table(const std::array<double, 3>& p, const TableInBase& t) {
+  const double x = p[0] - t.x, y = p[1] - t.y, c = std::cos(t.yaw), s = std::sin(t.yaw);
+  return {c * x + s * y, -s * x + c * y, p[2] - t.z};
+}
+
 Vec2 base_axis_in_table(const TableInBase& t) {
-  // p_table = Rz(-yaw) (p_base - (x, y)) at p_base = (0, 0).
-  const double c = std::cos(t.yaw), s = std::sin(t.yaw);
-  return {-(c * t.x + s * t.y), -(-s * t.x + c * t.y)};
+  const std::array<double, 3> axis = base_to_table({0, 0, 0}, t);
+  return {axis[0], axis[1]};
 }
 
 std::string check_path(const ToolPath& path, const RobotConfig& config) {

@@ -3,29 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flatslide/motion_safety.h"
 #include "flatslide/urscript.h"
 
 namespace flatslide {
 
-namespace {
-
-// Base frame -> table frame (robot_config.h: p_base = Rz(yaw) p_table + t).
-std::array<double, 3> to_table(const std::array<double, 3>& p, const TableInBase& t) {
-  const double x = p[0] - t.x, y = p[1] - t.y, c = std::cos(t.yaw), s = std::sin(t.yaw);
-  return {c * x + s * y, -s * x + c * y, p[2] - t.z};
-}
-
-}  // namespace
-
-SimLab::SimLab(const EnvConfig& env, RobotConfig robot, const CameraModel& camera,
-               std::vector<TableTag> table_tags, double time_scale)
-    : world_(env), robot_(std::move(robot)), camera_(camera), table_tags_(std::move(table_tags)) {
+SimLab::SimLab(const EnvConfig& env, RobotConfig robot, std::vector<TableTag> table_tags, double time_scale)
+    : world_(env), robot_(std::move(robot)), table_tags_(std::move(table_tags)) {
   const std::array<double, 6> home = base_pose(robot_.motion.retreat, robot_);
   controller_ = std::make_unique<FakeUr>(std::array<double, 3>{home[0], home[1], home[2]});
   controller_->set_speed_factor(time_scale);
   // The fake controller is a thread of this process: on a loaded machine it
   // may miss 0.1 s of its 125 Hz stream without any arm being at fault.
   robot_.limits.state_timeout = std::max(robot_.limits.state_timeout, kSimStateTimeout);
+  robot_.perception.settle = 0;  // the world settles in its own physics
   robot_.host = "127.0.0.1";
   robot_.script_port = controller_->script_port();
   robot_.state_port = controller_->state_port();
@@ -35,7 +26,7 @@ SimLab::SimLab(const EnvConfig& env, RobotConfig robot, const CameraModel& camer
 const ObjectCatalogue& SimLab::reset(const Scene& scene) {
   world_.reset(scene);
   catalogue_ = catalogue_for_scene(scene, table_tags_);
-  sim_camera_ = std::make_unique<SimCamera>(camera_, camera_setup(catalogue_, scene.table));
+  sim_camera_ = std::make_unique<SimCamera>(robot_.perception.camera, camera_setup(catalogue_, scene.table));
   return catalogue_;
 }
 
@@ -54,7 +45,7 @@ cv::Mat SimLab::capture() {
 
 SlideAction SimLab::traced_slide(const std::vector<std::array<double, 3>>& trace_base) const {
   std::vector<std::array<double, 3>> trace;
-  for (const auto& p : trace_base) trace.push_back(to_table(p, robot_.table));
+  for (const auto& p : trace_base) trace.push_back(base_to_table(p, robot_.table));
   const std::vector<ObjectState>& states = world_.states();
   // Contact begins at the first sample below the top of an object it is
   // over (the tool may still be descending as the drag starts: the next

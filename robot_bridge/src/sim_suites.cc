@@ -44,6 +44,7 @@ std::vector<SuiteTally> run_sim_suites(SimLab& lab, const Actor& act, const Brid
       const ObjectCatalogue& c = lab.reset(s.scenes[i]);
       const EpisodeReport r = run_bridge_episode(lab, lab, act, twin, c, setup, name, &log);
       log.episode(name, r);
+      if (run.after_episode) run.after_episode(r);
       ++t.episodes;
       t.successes += r.success;
       t.actions += r.actions;

@@ -52,10 +52,14 @@ Vec2 to_table(const TableHomography& h, cv::Point2d p) {
   return {q[0] / q[2], q[1] / q[2]};
 }
 
+cv::Matx33d along_ray(const cv::Vec3d& c, double from_z, double to_z) {
+  const double s = (c[2] - to_z) / (c[2] - from_z);
+  return {s, 0, c[0] * (1 - s), 0, s, c[1] * (1 - s), 0, 0, 1};
+}
+
 cv::Point2d to_pixel(const TableHomography& h, const cv::Vec3d& c, const cv::Vec3d& p) {
   // The table-plane point on the same camera ray, then the inverse homography.
-  const double s = c[2] / (c[2] - p[2]);
-  const cv::Vec3d q = h.pixel_to_table.inv() * cv::Vec3d(c[0] + s * (p[0] - c[0]), c[1] + s * (p[1] - c[1]), 1.0);
+  const cv::Vec3d q = h.pixel_to_table.inv() * along_ray(c, p[2], 0) * cv::Vec3d(p[0], p[1], 1.0);
   return {q[0] / q[2], q[1] / q[2]};
 }
 
@@ -147,12 +151,6 @@ std::vector<TagCorners> undistorted(const std::vector<TagCorners>& tags, const c
 
 namespace {
 
-// Where the ray through the table-plane point p0 meets the plane z = height.
-Vec2 at_height(Vec2 p0, const cv::Vec3d& camera, double height) {
-  const double s = (camera[2] - height) / camera[2];
-  return {camera[0] + s * (p0.x - camera[0]), camera[1] + s * (p0.y - camera[1])};
-}
-
 double tag_height(const ObjectCatalogue& catalogue, int id) {
   for (const CatalogueObject& o : catalogue.objects) {
     if (o.tag == id) return o.shape.thickness;
@@ -172,9 +170,11 @@ std::vector<TagSighting> object_sightings(const std::vector<TagCorners>& seen,
   for (const TagCorners& s : seen) {
     if (table_ids.count(s.id)) continue;
     const double height = camera_centre ? tag_height(catalogue, s.id) : 0;
+    const cv::Matx33d to_top = height > 0 ? along_ray(*camera_centre, 0, height) : cv::Matx33d::eye();
     auto read = [&](cv::Point2d pixel) {
       const Vec2 p0 = to_table(h, pixel);
-      return height > 0 ? at_height(p0, *camera_centre, height) : p0;
+      const cv::Vec3d q = to_top * cv::Vec3d(p0.x, p0.y, 1.0);
+      return Vec2{q[0], q[1]};
     };
     const Vec2 c = read(centre(s.corners));
     const Vec2 left = read(s.corners[0]), right = read(s.corners[1]);

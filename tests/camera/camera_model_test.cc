@@ -1,5 +1,7 @@
 #include "flatslide/camera_model.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace flatslide {

@@ -24,7 +24,7 @@ class SimLoopTest : public ::testing::Test {
   SimLoopTest() : app_(load_app_config(default_app_config_path())) {
     setup_.env = {app_.sim, app_.task, app_.reward};
     setup_.table = app_.table;
-    lab_ = std::make_unique<SimLab>(setup_.env, setup_.robot, setup_.camera, kTableTags, 20.0);
+    lab_ = std::make_unique<SimLab>(setup_.env, setup_.robot, kTableTags, 20.0);
     scene_ = load_suite_file(repository_root() + "/deploy/suites/r3.yaml").scenes.at(0);
     dir_ = std::filesystem::temp_directory_path() / ("flatslide_sim_loop_" + std::to_string(getpid()));
   }

@@ -11,7 +11,6 @@
 namespace flatslide::camera_detail {
 namespace {
 
-constexpr double kPrintMargin = 1.25;   // printed side / black square: one white cell each side of 8
 constexpr double kPrintThickness = 0.0002;  // m, the paper a tag is printed on
 
 // Object colours: far from the table's wood, the floor's grey and each
@@ -26,8 +25,8 @@ std::vector<unsigned char> tag_png(int id) {
   cv::Mat marker, printed;
   cv::aruco::drawMarker(dict, id, 128, marker, 1);
   cv::copyMakeBorder(marker, printed, 16, 16, 16, 16, cv::BORDER_CONSTANT, cv::Scalar(255));
-  // MuJoCo's 2d texture on a box's top face runs bottom-up: flip so the
-  // tag reads upright from above (image x along the body's x axis).
+  // On a box's top face MuJoCo shows a 2d texture upright from above (image
+  // x along the body's x axis; SimCameraTest checks the yaw).
   cv::Mat colour;  // MuJoCo's loader expects RGB PNGs
   cv::cvtColor(printed, colour, cv::COLOR_GRAY2BGR);
   std::vector<unsigned char> png;
@@ -73,7 +72,7 @@ void object_body(std::ostream& o, int i, const ObjectSpec& object, const ObjectT
   o << "    <body name='object_" << i << "' mocap='true'>\n"
     << "      <geom type='mesh' mesh='object_" << i << "' rgba='" << kPalette[i % 9] << "'/>\n";
   if (tag && tag->id >= 0) {
-    const double half = tag->size * kPrintMargin / 2;
+    const double half = tag->size * kTagPrintMargin / 2;
     o << "      <geom type='box' size='" << half << ' ' << half << ' ' << kPrintThickness / 2 << "' pos='"
       << tag->in_body.x << ' ' << tag->in_body.y << ' ' << object.shape.thickness + kPrintThickness / 2
       << "' euler='0 0 " << tag->in_body.yaw << "' material='tag_" << tag->id << "'/>\n";
@@ -108,7 +107,7 @@ CameraXml camera_xml(const CameraModel& camera, const SimCameraSetup& setup) {
     << "    <geom name='table' type='box' size='" << table.size_x / 2 << ' ' << table.size_y / 2
     << " 0.02' pos='0 0 -0.02' rgba='0.80 0.70 0.55 1'/>\n";
   for (const TableTagPrint& t : setup.table_tags) {
-    const double half = t.size * kPrintMargin / 2;
+    const double half = t.size * kTagPrintMargin / 2;
     o << "    <geom type='box' size='" << half << ' ' << half << ' ' << kPrintThickness / 2 << "' pos='" << t.at.x
       << ' ' << t.at.y << ' ' << kPrintThickness / 2 << "' material='tag_" << t.id << "'/>\n";
   }

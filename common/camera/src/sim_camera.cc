@@ -53,6 +53,7 @@ mjModel* load_model(const camera_detail::CameraXml& x) {
 struct SimCamera::Impl {
   CameraModel camera;
   int objects = 0;
+  std::vector<int> mocap;  // each object's mocap index
   mjModel* model = nullptr;
   mjData* data = nullptr;
   mjvScene scene;
@@ -80,6 +81,10 @@ SimCamera::SimCamera(const CameraModel& camera, const SimCameraSetup& setup) : i
   camera_detail::make_gl_current();
   s.model = load_model(camera_detail::camera_xml(camera, setup));
   s.data = mj_makeData(s.model);
+  for (int i = 0; i < s.objects; ++i) {
+    const int body = mj_name2id(s.model, mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
+    s.mocap.push_back(s.model->body_mocapid[body]);
+  }
   mjv_defaultCamera(&s.view);
   mjv_defaultOption(&s.option);
   s.view.type = mjCAMERA_FIXED;
@@ -104,8 +109,7 @@ cv::Mat SimCamera::render(const std::vector<ObjectState>& states) {
                                 std::to_string(s.objects) + " objects");
   }
   for (int i = 0; i < s.objects; ++i) {
-    const int body = mj_name2id(s.model, mjOBJ_BODY, ("object_" + std::to_string(i)).c_str());
-    const int mocap = s.model->body_mocapid[body];
+    const int mocap = s.mocap[i];
     const ObjectState& st = states[i];
     // A fallen object is moved out of sight, below the floor.
     const double z = st.fell ? -5.0 : 0.0;
@@ -134,7 +138,7 @@ double fitting_tag_size(const ShapeSpec& shape, double max_size, double margin_m
   const double clearance = inner_clearance_convex(footprint(shape), {0, 0}) - margin_m;
   // The printed square (black square plus its white cell each side) must
   // fit in the circle of radius `clearance`: half its diagonal at most.
-  const double size = clearance * std::sqrt(2.0) / 1.25;
+  const double size = clearance * std::sqrt(2.0) / kTagPrintMargin;
   return size <= 0 ? 0 : std::min(size, max_size);
 }
 

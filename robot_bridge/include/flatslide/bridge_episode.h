@@ -2,8 +2,9 @@
 // perceived poses, decide (bridge_policy.h), plan the tool path, check it
 // against every safety limit, and act, until success, a fall, the step
 // limit or a refusal. An image identical to the one before the last slide
-// (a frozen camera, a stale frame) is refused. The same loop drives the real lab and the simulated
-// one (bridge_io.h). Each step is logged (bridge_log.h).
+// (a frozen camera, a stale frame) is refused. The same loop drives the
+// real lab and the simulated one (bridge_io.h). Each step is logged
+// (bridge_log.h).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +13,6 @@
 
 #include "flatslide/bridge_io.h"
 #include "flatslide/bridge_policy.h"
-#include "flatslide/camera_model.h"
 #include "flatslide/robot_config.h"
 
 namespace flatslide {
@@ -28,9 +28,7 @@ class BridgeLog;
 struct BridgeSetup {
   EnvConfig env;              // the settings the policy was trained with
   TableSpec table;            // the table it was trained on (default.yaml's)
-  RobotConfig robot;
-  CameraModel camera;
-  double max_rms_m = 0.003;   // the table homography's largest residual
+  RobotConfig robot;           // perception's camera and residual bound included
   BridgeMode mode = BridgeMode::kAutomatic;
   // kStep: shown the planned action, returns true to send it.
   std::function<bool(const std::string& action)> confirm;

@@ -35,7 +35,8 @@ class Arm {
 };
 
 // A UR controller over TCP (ur_link.h), watched by a MotionWatchdog; the
-// link is opened on first use and again after it failed.
+// link is opened on first use and again after it failed. After a completed
+// path it waits perception.settle seconds for the objects to come to rest.
 class UrArm : public Arm {
  public:
   explicit UrArm(const RobotConfig& config);

@@ -13,6 +13,8 @@ namespace flatslide {
 
 // The robot base's z axis in the table frame (inverse of TableInBase), m.
 Vec2 base_axis_in_table(const TableInBase& t);
+// A base-frame point (m) in the table frame: Rz(-yaw) (p_base - (x, y, z)).
+std::array<double, 3> base_to_table(const std::array<double, 3>& p_base, const TableInBase& t);
 
 // "" when `path` keeps every limit; else the first move and limit broken,
 // e.g. "move 3 (drag): y 0.2100 m is outside limits.box_y [-0.23, 0.18]".

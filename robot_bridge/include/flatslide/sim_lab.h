@@ -25,10 +25,9 @@ inline constexpr double kSensorNoise = 2.0;      // grey levels, std of the simu
 
 class SimLab : public Camera, public Arm {
  public:
-  // `time_scale`: the fake tool moves this many times faster than
-  // commanded (1 = real time).
-  SimLab(const EnvConfig& env, RobotConfig robot, const CameraModel& camera,
-         std::vector<TableTag> table_tags, double time_scale);
+  // The camera is robot.perception.camera; `time_scale`: the fake tool
+  // moves this many times faster than commanded (1 = real time).
+  SimLab(const EnvConfig& env, RobotConfig robot, std::vector<TableTag> table_tags, double time_scale);
 
   // A new episode on `scene`; its catalogue (object i carries tag 10 + i).
   const ObjectCatalogue& reset(const Scene& scene);
@@ -47,7 +46,6 @@ class SimLab : public Camera, public Arm {
 
   SlideEnv world_;
   RobotConfig robot_;
-  CameraModel camera_;
   std::vector<TableTag> table_tags_;
   ObjectCatalogue catalogue_;
   std::unique_ptr<FakeUr> controller_;

@@ -27,6 +27,7 @@ struct SuiteRun {
   std::vector<std::string> suites;   // deploy/suites/<name>.yaml
   int episodes = 20;                 // per suite, its first scenes
   std::function<void()> before_episode;  // e.g. take the newest live weights
+  std::function<void(const EpisodeReport&)> after_episode;  // e.g. count it for a heartbeat
   std::function<void(const std::string&)> say;  // a log line
 };
 

@@ -52,6 +52,11 @@ std::vector<TagCorners> undistorted(const std::vector<TagCorners>& tags, const c
 
 // Table-frame point of an image pixel.
 Vec2 to_table(const TableHomography& h, cv::Point2d pixel);
+// Along the rays from the camera centre (table frame, m): the map from the
+// point seen at height from_z to the point on the same ray at height to_z,
+// as a 3x3 affine of table-frame (x, y, 1): a scaling about the camera's foot.
+cv::Matx33d along_ray(const cv::Vec3d& camera_centre, double from_z, double to_z);
+
 // The pixel a table-frame point (m, z above the table) is seen at, given
 // the camera centre the homography implies (camera_centre()).
 cv::Point2d to_pixel(const TableHomography& h, const cv::Vec3d& camera_centre, const cv::Vec3d& point);

@@ -10,7 +10,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "flatslide/geometry.h"
 
 namespace flatslide {
 

@@ -16,6 +16,10 @@
 
 namespace flatslide {
 
+// A tag is printed with one white cell around its 8-cell black square: the
+// printed side over the black square's.
+inline constexpr double kTagPrintMargin = 10.0 / 8.0;
+
 // A printed tag: its id, the side of its black square (m; a white margin of
 // one cell is printed around it), and where it sits.
 struct ObjectTagPrint {

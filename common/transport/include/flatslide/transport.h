@@ -27,11 +27,11 @@ struct TransportConfig {
   std::string listen_address;         // "peers"/"server": this host's IPv4 address, "" = any
   std::string server;                 // "server": "ip:port" of `fastdds discovery -i 0 ...`
   // true: shared memory between processes of one host, beside UDPv4. Off by
-  // default: Fast DDS 2.9 lets a process restarted after kill -9 take over
-  // its predecessor's shared-memory port while the peers keep writing into
-  // the old one, so the restarted process can stay deaf (a replay restart
-  // that never received a batch in 90 s); UDP with 4 MB socket buffers
-  // carries the same traffic (docs/distributed.md).
+  // default: a replay restarted after kill -9 once received nothing for
+  // 90 s, likely Fast DDS 2.9's shared-memory transport letting a restarted
+  // process take over its predecessor's port while the peers keep writing
+  // into the old one; UDP with 4 MB socket buffers carries the same traffic
+  // as fast (docs/distributed.md).
   bool shared_memory = false;
   std::string topic_prefix = "flatslide";  // topics are "<prefix>/<kind>"
 };
