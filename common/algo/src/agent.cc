@@ -5,7 +5,7 @@
 #include <array>
 #include <stdexcept>
 
-#include "flatslide/act_veto.h"
+#include "flatslide/act_lookahead.h"
 #include "flatslide/arbitrary_td3_agent.h"
 #include "flatslide/per_object_td3_learner.h"
 #include "flatslide/pdqn_agent.h"
@@ -83,11 +83,7 @@ EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<S
 
 AgentAction PerObjectTd3Learner::act(const SlideEnv& env, const Exploration& explore,
                              std::mt19937_64& rng) {
-  // As AgentPolicy::act.
-  const int n = static_cast<int>(env.states().size());
-  columns_.resize(static_cast<size_t>(n) * obs_.object_dim());
-  obs_.build(env.scene(), env.states(), columns_.data());
-  const ActionChoice c = agent_.act(columns_.data(), n, explore, rng, make_act_veto(env, agent_));
+  const ActionChoice c = choose_action(agent_, obs_, env, explore, rng, columns_);
   AgentAction out;
   if (c.object >= 0) out.slide = agent_.to_slide(c);
   return out;

@@ -80,6 +80,7 @@ ActionChoice PerObjectTd3Agent::act(const float* x, int n, const Exploration& ex
   if (!config_.search_d.empty() || !config_.search_theta.empty()) {
     search_around(xs, offsets, slidable, a, score);
   }
+  c.proposals.assign(a.data(), a.data() + a.size());
   if (veto) slidable = without_vetoed(slidable, a, veto);
   c.q.assign(n, std::numeric_limits<float>::quiet_NaN());
   for (int j : slidable) {

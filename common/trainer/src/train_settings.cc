@@ -136,6 +136,8 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("critic_displacement", a.critic_displacement);
   r.read("veto_drag_m", a.veto_drag_m, closed(0, 0.1));
   r.read("veto_graspable", a.veto_graspable);
+  r.read("lookahead", a.lookahead, 0, 64);
+  r.read("lookahead_value", a.lookahead_value);
   r.read("margin_weight", a.margin_weight, closed(0, 100));
   r.read("margin", a.margin, closed(0, 100));
   r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
@@ -211,6 +213,7 @@ TrainSettings parse_train_settings(const std::string& yaml_text, const std::stri
   section(r, "observation", read_observation, s.observation);
   section(r, "curriculum", read_curriculum, s.trainer.curriculum_config);
   r.finish();
+  s.agent.lookahead_discount = s.replay.gamma;  // the look-ahead scores on the critic's scale
   return s;
 }
 
@@ -287,6 +290,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  critic_displacement: " << (a.critic_displacement ? "true" : "false")
     << "\n  veto_drag_m: " << d(a.veto_drag_m)
     << "\n  veto_graspable: " << (a.veto_graspable ? "true" : "false")
+    << "\n  lookahead: " << a.lookahead
+    << "\n  lookahead_value: " << (a.lookahead_value ? "true" : "false")
     << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
     << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions

@@ -124,6 +124,19 @@ struct PerObjectTd3Config {
   // veto_graspable off: it did not (docs/learning.md).
   double veto_drag_m = 0.005;
   bool veto_graspable = false;
+  // Act-time look-ahead (ours, beyond the paper; 0 = off; act_lookahead.h):
+  // the greedy choice's `lookahead` best objects by Q1 (after the vetoes)
+  // are each slid once in a twin simulator started from the env's state,
+  // which the robot bridge builds from perceived poses and the catalogue's
+  // shapes and physics. Without lookahead_value the first whose result
+  // drops nothing, stays stable and moves the slid object is taken (a
+  // veto, Q still orders the objects); with it, the one of highest
+  // r + lookahead_discount * max_k Q1(s', pi(s', o^k)) (0 after an end).
+  // Why: the critic ranks slides it cannot see through; at nine objects the
+  // step-limit episodes were mostly slides that made no progress.
+  int lookahead = 0;
+  bool lookahead_value = false;
+  double lookahead_discount = 0.95;  // per step; train settings set it to replay.gamma
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
@@ -150,6 +163,7 @@ struct ActionChoice {
   int object = -1;          // -1: nothing slidable
   float a_d = 0, a_theta = 0;
   std::vector<float> q;     // Q1 of every object's proposal (NaN: not slidable or vetoed)
+  std::vector<float> proposals;  // 2 n: (a_d, a_theta) of every object's proposal pi(s, o^k)
 };
 
 struct UpdateStats {

@@ -1,0 +1,23 @@
+// The choice of the paper's agent for the env's current state, as every
+// acting program makes it (actors, evaluator, tools, the robot bridge):
+// observation, the act-time vetoes (act_veto.h), PerObjectTd3Agent::act, and
+// with PerObjectTd3Config::lookahead > 0 the simulated look-ahead described
+// there. The look-ahead only reorders a greedy choice: an epsilon pick of
+// exploration is left as it is; no random numbers are drawn.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "flatslide/env.h"
+#include "flatslide/observation.h"
+#include "flatslide/per_object_td3_agent.h"
+
+namespace flatslide {
+
+// `columns` is scratch space for the observation (reused across calls).
+ActionChoice choose_action(PerObjectTd3Agent& agent, ObservationBuilder& observations,
+                           const SlideEnv& env, const Exploration& explore,
+                           std::mt19937_64& rng, std::vector<float>& columns);
+
+}  // namespace flatslide

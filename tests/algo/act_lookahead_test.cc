@@ -1,0 +1,159 @@
+// choose_action (flatslide/act_lookahead.h): with the look-ahead off it is
+// the agent's act; with it on, the choice is checked here against slides
+// simulated independently from the same state, on random scenes where an
+// untrained agent's proposals often drop objects (table guard off).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "flatslide/act_lookahead.h"
+#include "flatslide/act_veto.h"
+#include "flatslide/app_config.h"
+#include "flatslide/scenegen.h"
+
+namespace flatslide {
+namespace {
+
+struct Rig {
+  AppConfig app;
+  EnvConfig env_config;
+  ObservationBuilder obs{ObservationConfig{}, app.sim.workspace, app.task};
+  Rig() {
+    app.sim.primitive.keep_on_table = false;
+    env_config = {app.sim, app.task, app.reward};
+  }
+  PerObjectTd3Agent agent(int lookahead, bool by_value) const {
+    PerObjectTd3Config c;
+    c.actor = {{32, 32}, {32}, false};
+    c.critic = {{32, 32}, {32}, false};
+    c.lookahead = lookahead;
+    c.lookahead_value = by_value;
+    c.seed = 5;
+    return PerObjectTd3Agent(obs.object_dim(), c, app.sim.primitive);
+  }
+  Scene scene(uint64_t seed) const {
+    return random_scene(app.table, app.sim.workspace, app.scenes, 6, 2, seed);
+  }
+};
+
+ActionChoice choose(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
+                    Exploration explore = {}, uint64_t seed = 3) {
+  std::mt19937_64 rng(seed);
+  std::vector<float> columns;
+  return choose_action(agent, obs, env, explore, rng, columns);
+}
+
+// Object k's proposal of `c` slid once from env's state in a fresh env.
+StepResult slide_of(const SlideEnv& env, const PerObjectTd3Agent& agent, const ActionChoice& c,
+                    int k, SlideEnv& fresh) {
+  ActionChoice one = c;
+  one.object = k;
+  one.a_d = c.proposals[2 * k];
+  one.a_theta = c.proposals[2 * k + 1];
+  fresh.reset(env.save());
+  return fresh.step(agent.to_slide(one));
+}
+
+bool acceptable(const SlideEnv& env, const StepResult& r, int k) {
+  const Pose2& a = env.states()[k].pose;
+  const Pose2& b = r.states[k].pose;
+  return r.end == EpisodeEnd::kSuccess ||
+         (r.primitive.executed && !r.primitive.unstable && !r.status.any_fell &&
+          std::hypot(b.x - a.x, b.y - a.y) >= 0.001);
+}
+
+// Objects with a Q value, best first.
+std::vector<int> q_order(const ActionChoice& c) {
+  std::vector<int> order;
+  for (size_t j = 0; j < c.q.size(); ++j) {
+    if (!std::isnan(c.q[j])) order.push_back(static_cast<int>(j));
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return c.q[a] > c.q[b]; });
+  return order;
+}
+
+TEST(ActLookaheadTest, OffIsTheAgentsAct) {
+  Rig rig;
+  PerObjectTd3Agent agent = rig.agent(0, false);
+  SlideEnv env(rig.env_config);
+  env.reset(rig.scene(4));
+  const ActionChoice c = choose(agent, rig.obs, env, {0.3, 0.2}, 11);
+  std::vector<float> x(6 * rig.obs.object_dim());
+  rig.obs.build(env.scene(), env.states(), x.data());
+  std::mt19937_64 rng(11);
+  const ActionChoice direct = agent.act(x.data(), 6, {0.3, 0.2}, rng, make_act_veto(env, agent));
+  EXPECT_EQ(c.object, direct.object);
+  EXPECT_EQ(c.a_d, direct.a_d);
+  EXPECT_EQ(c.a_theta, direct.a_theta);
+}
+
+// The highest-Q object whose slide keeps everything on the table and moves
+// it, or the plain argmax when none does.
+TEST(ActLookaheadTest, VetoTakesTheBestObjectWhoseSimulatedSlideIsAcceptable) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, false);
+  PerObjectTd3Agent looking = rig.agent(6, false);
+  SlideEnv env(rig.env_config), fresh(rig.env_config);
+  int changed = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    int expected = c0.object;
+    for (int k : q_order(c0)) {
+      if (acceptable(env, slide_of(env, plain, c0, k, fresh), k)) {
+        expected = k;
+        break;
+      }
+    }
+    const ActionChoice c = choose(looking, rig.obs, env);
+    ASSERT_EQ(c.object, expected) << "scene " << seed;
+    EXPECT_EQ(c.a_d, c0.proposals[2 * expected]);
+    changed += expected != c0.object ? 1 : 0;
+  }
+  EXPECT_GT(changed, 0) << "no scene's best slide was vetoed: the test shows nothing";
+}
+
+// With lookahead_value: the simulated object of highest r + gamma V(s').
+TEST(ActLookaheadTest, ValueTakesTheHighestSimulatedReturn) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, false);
+  PerObjectTd3Agent looking = rig.agent(6, true);
+  SlideEnv env(rig.env_config), fresh(rig.env_config);
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    int best = -1;
+    double best_score = -std::numeric_limits<double>::infinity();
+    for (int k : q_order(c0)) {
+      const StepResult r = slide_of(env, plain, c0, k, fresh);
+      if (r.end == EpisodeEnd::kSuccess) { best = k; break; }
+      double score = r.reward.total;
+      if (!r.done()) {
+        const ActionChoice next = choose(plain, rig.obs, fresh);
+        double v = -std::numeric_limits<double>::infinity();
+        for (float q : next.q) if (!std::isnan(q)) v = std::max(v, double(q));
+        score += looking.config().lookahead_discount * (std::isfinite(v) ? v : 0.0);
+      }
+      if (score > best_score) { best = k; best_score = score; }
+    }
+    EXPECT_EQ(choose(looking, rig.obs, env).object, best) << "scene " << seed;
+  }
+}
+
+TEST(ActLookaheadTest, AnEpsilonPickIsLeftAsItIs) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, false);
+  PerObjectTd3Agent looking = rig.agent(6, false);
+  SlideEnv env(rig.env_config);
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice a = choose(plain, rig.obs, env, {1.0, 0.0}, seed);
+    const ActionChoice b = choose(looking, rig.obs, env, {1.0, 0.0}, seed);
+    if (a.object == q_order(a).front()) continue;  // the random pick was the argmax
+    EXPECT_EQ(a.object, b.object) << "scene " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace flatslide
