@@ -67,6 +67,20 @@ double plan_drag_us(const SlideEnv& env, const AppConfig& app) {
   return sink >= 0 ? us : -us;  // keeps the loop from being optimised away
 }
 
+// ms per greedy action of an untrained agent with `lookahead` candidates
+// (act_lookahead.h) on env's 9-object scene: what the look-ahead adds to the
+// evaluator's and the bridge's steps (twin builds, slides, policy passes).
+double lookahead_act_ms(const SlideEnv& env, ObservationBuilder& obs, PerObjectTd3Config config,
+                        int lookahead, const AppConfig& app) {
+  config.lookahead = lookahead;
+  PerObjectTd3Agent agent(obs.object_dim(), config, app.sim.primitive);
+  AgentPolicy policy(agent, obs);
+  const int acts = 20;
+  const double t0 = cpu_seconds();
+  for (int i = 0; i < acts; ++i) policy.act(env);
+  return 1e3 * (cpu_seconds() - t0) / acts;
+}
+
 // A baseline through the Agent interface (observations inside update()).
 int run_agent(Algorithm algo, int updates, int batch) {
   const AppConfig app = load_app_config(default_app_config_path());
@@ -122,6 +136,8 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   PerObjectTd3Config oc;
   oc.actor.context_max = oc.critic.context_max = context_max;
   oc.margin_weight = margin_weight;
+  const int lookahead = oc.lookahead;
+  oc.lookahead = 0;  // the action time below is the networks'; the look-ahead's is apart
   PerObjectTd3Agent agent(obs.object_dim(), oc, app.sim.primitive);
   BatchBuilder builder(obs, agent);
   std::vector<Transition> sample;
@@ -151,6 +167,7 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
   const double plan_us = plan_drag_us(env, app);
+  const double lookahead_ms = lookahead_act_ms(env, obs, oc, lookahead, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -160,9 +177,11 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
   std::printf("drag plan (reach, table and shove guards) of one of 9 objects: %.2f us CPU\n",
               plan_us);
+  std::printf("greedy action among 9 objects with the look-ahead (agent.lookahead %d): %.1f ms CPU\n",
+              lookahead, lookahead_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
-              "\"plan_drag_us_n9\": %.2f}\n",
-              1.0 / per_update, batch / per_update, infer_us, plan_us);
+              "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f}\n",
+              1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms);
   return 0;
 }
 

@@ -94,14 +94,16 @@ int run(const Args& a) {
   std::uniform_int_distribution<size_t> pick(0, demos.size() - 1);
   std::vector<Transition> batch(size_t(a.batch));
   const auto t0 = std::chrono::steady_clock::now();
+  int64_t skipped = 0;
   for (int64_t u = 1; u <= a.updates; ++u) {
     for (Transition& t : batch) t = demos[pick(rng)];
     const UpdateStats stats = agent->update(batch, batch.size(), rng);
+    skipped += stats.skipped_steps;
     const bool eval_due = u % a.eval_every == 0 || u == a.updates;
     if (u % kLogEvery == 0 || eval_due) {
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      metrics.update(0, u, stats, double(u) / secs, demos.size());
+      metrics.update(0, u, stats, double(u) / secs, demos.size(), skipped);
     }
     if (eval_due) evaluate(env, *agent, suites, s.app.seed, u, metrics);
   }

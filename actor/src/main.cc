@@ -32,12 +32,17 @@ struct ActorProcess {
 
   ActorProcess(ClusterSettings settings, uint32_t id)
       : s(std::move(settings)), who("actor" + std::to_string(id)),
-        node(s.cluster.transport, who), core(s.app, actor_config(id), model(), make_configured_agent(s), incarnation),
+        node(s.cluster.transport, who), core(s.app, actor_config(id), model(), make_configured_agent(acting(s)), incarnation),
         transitions(node.transitions_writer()), episodes(node.episodes_writer()),
         weights(node.weights_reader()), curriculum(node.curriculum_reader()),
         status(node.status_reader()),
         heartbeat(node, "actor", id, incarnation, s.cluster.status_period) {}
 
+  // The settings the actor acts by: without actor.lookahead, no look-ahead.
+  static ClusterSettings acting(ClusterSettings settings) {
+    if (!settings.cluster.actor.lookahead) settings.train.agent.lookahead = 0;
+    return settings;
+  }
   ActorConfig actor_config(uint32_t id) const {
     ActorConfig c = s.cluster.actor;
     c.id = id;

@@ -21,6 +21,7 @@ void read_actor(const YamlNode& node, ActorConfig& c) {
   }
   r.read("demo_max_back", c.demo_max_back, 1, 100);
   r.read("greedy_every", c.greedy_every, 0, 1000);
+  r.read("lookahead", c.lookahead);
   r.finish();
   if (c.targets > c.objects) r.fail("targets", "must not exceed objects");
 }

@@ -43,7 +43,8 @@ void dump_processes(std::ostream& o, const ClusterConfig& c) {
   o << "actor:\n  publish_every_transitions: " << a.publish_every_transitions
     << "\n  objects: " << a.objects << "\n  targets: " << a.targets << "\n  explore: {epsilon: "
     << d(a.explore.epsilon) << ", delta: " << d(a.explore.delta) << "}\n  demo_max_back: "
-    << a.demo_max_back << "\n  greedy_every: " << a.greedy_every << "\n";
+    << a.demo_max_back << "\n  greedy_every: " << a.greedy_every
+    << "\n  lookahead: " << (a.lookahead ? "true" : "false") << "\n";
   const ReplayProcessConfig& r = c.replay;
   o << "replay:\n  pending_limit: " << r.service.pending_limit << "\n  demo_episodes: "
     << r.demo_episodes << "\n  demo_file: " << quoted(r.demo_file) << "\n  samples_per_insert: "

@@ -24,6 +24,7 @@ actor:
   explore: {epsilon: 0.1, delta: 0.1}  # when algorithm1 is off: random-object probability, noise std
   demo_max_back: 3               # actions, demo-state starts at most this far before the end
   greedy_every: 4                # every k-th episode without exploration (measures zeta); 0 = none
+  lookahead: false               # bool, actors act with train.yaml's agent.lookahead too (off: it costs their throughput; the evaluator and the bridge use it)
 
 replay:
   pending_limit: 4096            # transitions queued for the rate limiter before actors pause

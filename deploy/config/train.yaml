@@ -68,8 +68,8 @@ agent:                           # the learner; TD3 settings below serve every a
   critic_displacement: false     # bool, ours and qtd3: critics also see the slide's displacement and the slid object's edge margins after it (flatslide/critic_input.h)
   veto_drag_m: 0.005             # m, ours: act-time choice of k leaves out objects whose proposed slide the guards would cut shorter (0 = off; flatslide/per_object_td3_agent.h)
   veto_graspable: false          # bool, ours: act-time choice of k leaves out targets already graspable
-  lookahead: 0                   # objects, ours: act-time look-ahead, the greedy choice's best objects by Q1 each slid once in a twin simulator (0 = off; flatslide/act_lookahead.h)
-  lookahead_value: false         # bool, ours: among them take the highest r + gamma max Q1(s'), else the first that drops nothing and moves its object
+  lookahead: 3                   # objects, ours: greedy acts slide the best objects by Q1 once each in a twin simulator (0 = off, the paper's act; flatslide/act_lookahead.h)
+  lookahead_value: true          # bool, ours: execute the one of highest r + gamma max Q1(s'); false: the first that drops nothing and moves its object
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead
   bc_demo_unfiltered: true       # bool, ours: demonstration rows are cloned without the Q filter of bc_weight

@@ -68,6 +68,7 @@ UpdateStats LearnerCore::train(const std::vector<Transition>& transitions, size_
   Impl& s = *impl_;
   s.last = s.agent->update(transitions, demo_rows, s.update_rng);
   ++s.counters.updates;
+  s.counters.skipped_steps += s.last.skipped_steps;
   if (s.counters.updates % s.config.log_every_updates == 0) {
     s.metrics.update(s.counters, s.last);
   }
@@ -178,6 +179,7 @@ void LearnerCore::load(const std::filesystem::path& dir_in) {
   read("update_rng", s.update_rng);
   if (s.curriculum) s.curriculum->restore(read_curriculum_state(in, file));
   s.agent->load(dir / "agent");
+  c.skipped_steps = s.counters.skipped_steps;
   s.counters = c;
   s.last_checkpoint_updates = c.updates;
   s.mu_changed = true;

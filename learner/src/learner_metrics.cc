@@ -34,11 +34,12 @@ void LearnerMetrics::update(const LearnerCounters& c, const UpdateStats& s) {
                "{\"type\":\"update\",\"env_steps\":%lld,\"updates\":%lld,\"losses/critic\":%.6g,"
                "\"losses/actor\":%.6g,\"q/mean\":%.6g,\"q/target_mean\":%.6g,"
                "\"grad/critic_norm\":%.6g,\"bc/share\":%.4f,\"margin/share\":%.4f,"
-               "\"weights_version\":%llu,"
+               "\"optim/skipped_steps\":%lld,\"weights_version\":%llu,"
                "\"time\":%lld}\n",
                (long long)c.env_steps, (long long)c.updates, s.critic_loss, s.actor_loss,
                s.q_mean, s.target_mean, s.critic_grad_norm, s.bc_share, s.margin_share,
-               (unsigned long long)c.weights_version, (long long)std::time(nullptr));
+               (long long)c.skipped_steps, (unsigned long long)c.weights_version,
+               (long long)std::time(nullptr));
   std::fflush(file_);
 }
 

@@ -38,7 +38,7 @@ struct LearnerProcess {
   bool outstanding = false;
   Clock::time_point sent = Clock::now(), not_before = Clock::now();
   Clock::time_point start = Clock::now();
-  int64_t updates_at_start = 0, timeouts = 0, retries = 0;
+  int64_t updates_at_start = 0, timeouts = 0, retries = 0, skipped_reported = 0;
   protocol::ReplayFigures replay;
   uint64_t bad_replies = 0, bad_episodes = 0, bad_evals = 0;  // rejections logged
   std::string note;
@@ -151,7 +151,13 @@ struct LearnerProcess {
         {"weights_version", double(c.weights_version)},
         {"mu", double(core.curriculum_mu())}, {"critic_loss", core.last_update().critic_loss},
         {"q_mean", core.last_update().q_mean}, {"request_timeouts", double(timeouts)},
-        {"rejected_messages", double(replies.rejected() + episodes.rejected())}};
+        {"rejected_messages", double(replies.rejected() + episodes.rejected())},
+        {"skipped_steps", double(c.skipped_steps)}};
+    if (c.skipped_steps > skipped_reported) {
+      log_line(who, std::to_string(c.skipped_steps - skipped_reported) +
+                        " optimiser steps skipped since the last report: non-finite gradient");
+      skipped_reported = c.skipped_steps;
+    }
     for (int n = 1; n <= 9; ++n) {
       const double r = core.recent_success(n);
       if (r >= 0) v.push_back({"success_n" + std::to_string(n), r});

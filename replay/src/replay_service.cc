@@ -160,6 +160,8 @@ void ReplayService::save(const std::filesystem::path& dir) const {
 }
 
 void ReplayService::load(const std::filesystem::path& dir_in) {
+  // Everything is read into locals first and committed at the end, so a
+  // snapshot that fails anywhere leaves the service as it was.
   const std::filesystem::path dir = readable_directory(dir_in);  // dir.old after a crash
   const std::filesystem::path text = dir / "service.txt";
   std::ifstream in(text);
@@ -171,25 +173,34 @@ void ReplayService::load(const std::filesystem::path& dir_in) {
   int version = 0;
   double carry = 0;
   std::size_t n = 0;
+  uint64_t lost = 0, duplicates = 0, rejected = 0;
   if (!(in >> key >> version) || key != "version" || version != kServiceFileVersion) {
     fail("expected 'version 1'");
   }
   if (!(in >> key >> carry) || key != "carry") fail("expected 'carry'");
-  if (!(in >> key >> lost_) || key != "lost") fail("expected 'lost'");
-  if (!(in >> key >> duplicates_) || key != "duplicates") fail("expected 'duplicates'");
-  if (!(in >> key >> rejected_) || key != "rejected") fail("expected 'rejected'");
+  if (!(in >> key >> lost) || key != "lost") fail("expected 'lost'");
+  if (!(in >> key >> duplicates) || key != "duplicates") fail("expected 'duplicates'");
+  if (!(in >> key >> rejected) || key != "rejected") fail("expected 'rejected'");
   if (!(in >> key >> n) || key != "sequences" || n > 100000) fail("expected 'sequences'");
-  sequences_.clear();
+  std::map<uint32_t, Sequence> sequences;
   for (std::size_t i = 0; i < n; ++i) {
     uint32_t id = 0;
     Sequence s;
     if (!(in >> id >> s.incarnation >> s.next)) fail("truncated sequences");
-    sequences_[id] = s;
+    sequences[id] = s;
   }
-  read_buffer(train_, dir / "train.replay");
-  read_buffer(demo_, dir / "demo.replay");
+  ReplayBuffer train(train_.options()), demo(demo_.options());
+  read_buffer(train, dir / "train.replay");
+  read_buffer(demo, dir / "demo.replay");
   ReplayBuffer queue(plain_buffer_options(2 * config_.pending_limit));
   read_buffer(queue, dir / "pending.replay");
+  // Commit (nothing below throws but allocation).
+  lost_ = lost;
+  duplicates_ = duplicates;
+  rejected_ = rejected;
+  sequences_ = std::move(sequences);
+  train_ = std::move(train);
+  demo_ = std::move(demo);
   pending_.clear();
   for (std::size_t i = 0; i < queue.size(); ++i) pending_.push_back(queue.at(i));
   sampler_.set_carry(carry);

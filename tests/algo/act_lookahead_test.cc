@@ -141,17 +141,19 @@ TEST(ActLookaheadTest, ValueTakesTheHighestSimulatedReturn) {
   }
 }
 
-TEST(ActLookaheadTest, AnEpsilonPickIsLeftAsItIs) {
+TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {
   Rig rig;
   PerObjectTd3Agent plain = rig.agent(0, false);
   PerObjectTd3Agent looking = rig.agent(6, false);
   SlideEnv env(rig.env_config);
   for (uint64_t seed = 1; seed <= 6; ++seed) {
     env.reset(rig.scene(seed));
-    const ActionChoice a = choose(plain, rig.obs, env, {1.0, 0.0}, seed);
-    const ActionChoice b = choose(looking, rig.obs, env, {1.0, 0.0}, seed);
-    if (a.object == q_order(a).front()) continue;  // the random pick was the argmax
-    EXPECT_EQ(a.object, b.object) << "scene " << seed;
+    for (const Exploration e : {Exploration{0.5, 0.0}, Exploration{0.0, 0.1}}) {
+      const ActionChoice a = choose(plain, rig.obs, env, e, seed);
+      const ActionChoice b = choose(looking, rig.obs, env, e, seed);
+      EXPECT_EQ(a.object, b.object) << "scene " << seed;
+      EXPECT_EQ(a.a_d, b.a_d) << "scene " << seed;
+    }
   }
 }
 

@@ -2,6 +2,8 @@
 // checkpoint round trips, padding and masking of the flat baselines.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -167,6 +169,24 @@ TEST_P(BaselineTest, LoadingAnotherAlgorithmsCheckpointFails) {
   make(small_config(other))->save(dir);
   EXPECT_ANY_THROW(make(small_config(GetParam()))->load(dir));
 }
+
+class SkippedStepTest : public ::testing::TestWithParam<Algorithm> {};
+
+// A non-finite target (a NaN return) makes a non-finite gradient: the step
+// is skipped and counted, never silent; a clean batch skips none.
+TEST_P(SkippedStepTest, ANonFiniteGradientIsCountedAsASkippedStep) {
+  std::vector<Transition> batch = batch_for(GetParam());
+  auto agent = make(small_config(GetParam()));
+  std::mt19937_64 rng(9);
+  EXPECT_EQ(agent->update(batch, rng).skipped_steps, 0);
+  batch[0].n_step_return = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_GE(agent->update(batch, rng).skipped_steps, 1);
+}
+
+const Algorithm kAll[] = {Algorithm::kPerObjectTd3, Algorithm::kPdqn, Algorithm::kMpdqn,
+                          Algorithm::kQtd3, Algorithm::kArbitraryTd3};
+INSTANTIATE_TEST_SUITE_P(All, SkippedStepTest, ::testing::ValuesIn(kAll),
+                         [](const auto& info) { return std::string(algorithm_name(info.param)); });
 
 INSTANTIATE_TEST_SUITE_P(All, BaselineTest, ::testing::ValuesIn(kBaselines),
                          [](const auto& info) { return std::string(algorithm_name(info.param)); });

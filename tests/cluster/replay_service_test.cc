@@ -2,6 +2,8 @@
 // back-pressure, the rate limiter, sample statuses and snapshots.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "../replay/replay_test_util.h"
 #include "cluster_fixture.h"
 #include "flatslide/replay_service.h"
@@ -106,6 +108,40 @@ TEST(ReplayServiceTest, ASnapshotResumesTheSameSampleSequence) {
   }
   b.receive(batch(2, 5, 6, 1));  // the sequence continues: nothing lost or repeated
   EXPECT_EQ(b.figures().lost_batches, 0u);
+  EXPECT_EQ(b.figures().duplicate_batches, 0u);
+}
+
+// A snapshot whose last buffer file is corrupt is refused naming the file,
+// and the service keeps its own buffers, counters and sequences.
+TEST(ReplayServiceTest, AFailedLoadLeavesTheServiceAsItWas) {
+  const auto dir = testing_support::fresh_dir("flatslide_replay_bad_snapshot");
+  ReplayService a(small_replay(), {});
+  for (uint64_t q = 0; q < 6; ++q) a.receive(batch(2, 5, q, 5));
+  a.drain();
+  a.save(dir);
+  {
+    std::fstream f(dir / "demo.replay", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(12);
+    f.put('\x7f');  // inside the header's counters: the checksum no longer matches
+  }
+  ReplayService b(small_replay(), {});
+  b.receive(batch(4, 1, 0, 3));
+  b.receive(batch(4, 1, 2, 3));  // one batch lost
+  b.drain();
+  const protocol::ReplayFigures before = b.figures();
+  try {
+    b.load(dir);
+    FAIL() << "a corrupt demo.replay was loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("demo.replay"), std::string::npos) << e.what();
+  }
+  const protocol::ReplayFigures after = b.figures();
+  EXPECT_EQ(after.train_size, before.train_size);
+  EXPECT_EQ(after.inserts, before.inserts);
+  EXPECT_EQ(after.lost_batches, 1u);
+  EXPECT_EQ(after.pending, before.pending);
+  b.receive(batch(4, 1, 3, 1));  // actor 4's sequence is still this service's
+  EXPECT_EQ(b.figures().lost_batches, 1u);
   EXPECT_EQ(b.figures().duplicate_batches, 0u);
 }
 

@@ -45,6 +45,11 @@ struct ActorConfig {
   // arrived, not a demo start) acts without exploration noise and is
   // flagged greedy; the learner measures zeta on those (0: none).
   int greedy_every = 4;
+  // Act with agent.lookahead (act_lookahead.h) too. Off: the look-ahead
+  // simulates lookahead slides per step, so it divides an actor's
+  // transitions per second several times over and the replay's ratio slows
+  // the learner with them; the evaluator and the bridge use it regardless.
+  bool lookahead = false;
 };
 
 // Empty when valid, else a sentence naming the bad field.

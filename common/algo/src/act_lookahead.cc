@@ -67,7 +67,6 @@ Outcome try_slide(PerObjectTd3Agent& agent, ObservationBuilder& obs, SlideEnv& t
 
 ActionChoice candidate_of(const ActionChoice& chosen, int k) {
   ActionChoice c = chosen;
-  if (k == chosen.object) return c;  // keeps exploration's noise on it
   c.object = k;
   c.a_d = chosen.proposals.at(2 * static_cast<size_t>(k));
   c.a_theta = chosen.proposals.at(2 * static_cast<size_t>(k) + 1);
@@ -77,7 +76,7 @@ ActionChoice candidate_of(const ActionChoice& chosen, int k) {
 void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
                 ActionChoice& choice, std::vector<float>& columns) {
   std::vector<int> order = by_q(choice);
-  if (order.empty() || order.front() != choice.object) return;  // an epsilon pick
+  if (order.empty()) return;
   order.resize(std::min(order.size(), static_cast<size_t>(agent.config().lookahead)));
   const SimState start = env.save();
   SlideEnv twin(env.config());
@@ -103,7 +102,10 @@ ActionChoice choose_action(PerObjectTd3Agent& agent, ObservationBuilder& obs, co
   columns.resize(static_cast<size_t>(n) * obs.object_dim());
   obs.build(env.scene(), env.states(), columns.data());
   ActionChoice c = agent.act(columns.data(), n, explore, rng, make_act_veto(env, agent));
-  if (agent.config().lookahead > 0 && c.object >= 0) look_ahead(agent, obs, env, c, columns);
+  const bool greedy = explore.epsilon <= 0 && explore.delta <= 0;
+  if (greedy && agent.config().lookahead > 0 && c.object >= 0) {
+    look_ahead(agent, obs, env, c, columns);
+  }
   return c;
 }
 

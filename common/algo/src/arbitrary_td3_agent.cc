@@ -124,13 +124,13 @@ double ArbitraryTd3Agent::critic_step(const FlatBatch& b, const std::vector<floa
     if (i == 0) stats.q_mean = q.mean();
     loss += nn::mse_loss<float>(q, target, grad);
     q_[i]->net.backward(grad, /*need_dx=*/false);
-    const double norm = q_[i]->step(config_.td3.grad_clip);
+    const double norm = q_[i]->step(config_.td3.grad_clip, stats.skipped_steps);
     if (i == 0) stats.critic_grad_norm = norm;
   }
   return loss;
 }
 
-double ArbitraryTd3Agent::actor_step(const FlatBatch& b) {
+double ArbitraryTd3Agent::actor_step(const FlatBatch& b, int& skipped) {
   const int dim = flat_.dim(), n = b.size();
   actor_->net.zero_grad();
   const nn::Mat<float> u = actor_->net.forward(b.s);
@@ -154,7 +154,7 @@ double ArbitraryTd3Agent::actor_step(const FlatBatch& b) {
   }
   actor_->net.backward(du, /*need_dx=*/false);
   q_[0]->net.zero_grad();  // the actor loss must not move the critic
-  actor_->step(config_.td3.grad_clip);
+  actor_->step(config_.td3.grad_clip, skipped);
   return loss;
 }
 
@@ -170,7 +170,7 @@ UpdateStats ArbitraryTd3Agent::update(const std::vector<Transition>& transitions
   stats.critic_loss = critic_step(batch_, y, stats);
   ++updates_;
   if (updates_ % config_.td3.policy_delay == 0) {
-    stats.actor_loss = actor_step(batch_);
+    stats.actor_loss = actor_step(batch_, stats.skipped_steps);
     stats.actor_updated = true;
     nn::soft_update(actor_target_->net, actor_->net, config_.td3.tau);
     for (int i = 0; i < 2; ++i) nn::soft_update(q_target_[i]->net, q_[i]->net, config_.td3.tau);

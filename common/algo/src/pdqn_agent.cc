@@ -168,11 +168,11 @@ double PdqnAgent::critic_step(const FlatBatch& b, const std::vector<float>& y,
   }
   stats.q_mean = q_sum / n;
   q_->net.backward(dy, /*need_dx=*/false);
-  stats.critic_grad_norm = q_->step(config_.td3.grad_clip);
+  stats.critic_grad_norm = q_->step(config_.td3.grad_clip, stats.skipped_steps);
   return loss;
 }
 
-double PdqnAgent::actor_step(const FlatBatch& b) {
+double PdqnAgent::actor_step(const FlatBatch& b, int& skipped) {
   const int dim = flat_.dim();
   actor_->net.zero_grad();
   const nn::Mat<float> u = actor_->net.forward(b.s);
@@ -218,7 +218,7 @@ double PdqnAgent::actor_step(const FlatBatch& b) {
   }
   actor_->net.backward(du, /*need_dx=*/false);
   q_->net.zero_grad();  // the actor loss must not move the Q-network
-  actor_->step(config_.td3.grad_clip);
+  actor_->step(config_.td3.grad_clip, skipped);
   return loss;
 }
 
@@ -234,7 +234,7 @@ UpdateStats PdqnAgent::update(const std::vector<Transition>& transitions, std::m
   for (float v : y) sum += v;
   stats.target_mean = y.empty() ? 0 : sum / y.size();
   stats.critic_loss = critic_step(batch_, y, stats);
-  stats.actor_loss = actor_step(batch_);
+  stats.actor_loss = actor_step(batch_, stats.skipped_steps);
   stats.actor_updated = true;
   nn::soft_update(actor_target_->net, actor_->net, config_.td3.tau);
   nn::soft_update(q_target_->net, q_->net, config_.td3.tau);

@@ -248,6 +248,7 @@ double PerObjectTd3Agent::critic_step(const AgentBatch& b, const std::vector<flo
     const double norm = nn::clip_grad_norm(nets[i]->params(), config_.grad_clip);
     if (i == 0) stats.critic_grad_norm = norm;
     if (std::isfinite(norm)) opts[i]->step();
+    else ++stats.skipped_steps;
   }
   return loss;
 }
@@ -310,6 +311,7 @@ double PerObjectTd3Agent::actor_step(const AgentBatch& b, UpdateStats& stats) {
   actor_.backward(d_u);
   q1_.zero_grad();  // the actor loss must not move the critic
   if (std::isfinite(nn::clip_grad_norm(actor_.params(), config_.grad_clip))) actor_opt_.step();
+  else ++stats.skipped_steps;
   return loss;
 }
 

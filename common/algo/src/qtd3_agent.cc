@@ -110,7 +110,7 @@ void QTd3Agent::targets(const AgentBatch& b, std::mt19937_64& rng, std::vector<f
   }
 }
 
-double QTd3Agent::psi_step(const AgentBatch& b, const std::vector<float>& y) {
+double QTd3Agent::psi_step(const AgentBatch& b, const std::vector<float>& y, int& skipped) {
   empty_.resize(0, b.size());
   psi_.zero_grad();
   const auto q = psi_.forward(b.x, b.offsets, b.executed, empty_);
@@ -118,6 +118,7 @@ double QTd3Agent::psi_step(const AgentBatch& b, const std::vector<float>& y) {
   const double loss = nn::mse_loss<float>(q, target, grad_);
   psi_.backward(grad_);
   if (std::isfinite(nn::clip_grad_norm(psi_.params(), config_.grad_clip))) psi_opt_.step();
+  else ++skipped;
   return loss;
 }
 
@@ -130,7 +131,7 @@ UpdateStats QTd3Agent::update(const std::vector<Transition>& transitions, std::m
   for (float v : y_omega) sum += v;
   stats.target_mean = batch_.size() > 0 ? sum / batch_.size() : 0;
   // critic_loss: Q_omega's (sum of the twins'), plus Q_psi's.
-  stats.critic_loss = td3_.critic_step(batch_, y_omega, stats) + psi_step(batch_, y_psi);
+  stats.critic_loss = td3_.critic_step(batch_, y_omega, stats) + psi_step(batch_, y_psi, stats.skipped_steps);
   ++td3_.updates_;
   if (td3_.updates_ % config_.policy_delay == 0) {
     stats.actor_loss = td3_.actor_step(batch_, stats);

@@ -65,11 +65,12 @@ struct Net {
     net = nn::make_mlp<float>(s);
     if (lr > 0) opt = std::make_unique<nn::Adam<float>>(net.params(), nn::AdamConfig{lr});
   }
-  // Clips the gradient norm and steps (a non-finite gradient skips the step);
-  // returns the norm before clipping.
-  double step(double clip) {
+  // Clips the gradient norm and steps (a non-finite gradient skips the step
+  // and counts it in `skipped`); returns the norm before clipping.
+  double step(double clip, int& skipped) {
     const double norm = nn::clip_grad_norm(net.params(), clip);
-    if (std::isfinite(norm) && opt) opt->step();
+    if (!std::isfinite(norm)) ++skipped;
+    else if (opt) opt->step();
     return norm;
   }
   void save(const std::filesystem::path& dir, const std::string& name) const {

@@ -29,15 +29,16 @@ void MetricsWriter::episode(int64_t env_steps, int64_t episode, int objects, int
 }
 
 void MetricsWriter::update(int64_t env_steps, int64_t updates, const UpdateStats& s,
-                           double updates_per_s, size_t buffer_size) {
+                           double updates_per_s, size_t buffer_size, int64_t skipped_steps) {
   std::fprintf(file_,
                "{\"type\":\"update\",\"env_steps\":%lld,\"updates\":%lld,\"losses/critic\":%.6g,"
                "\"losses/actor\":%.6g,\"q/mean\":%.6g,\"q/target_mean\":%.6g,"
-               "\"grad/critic_norm\":%.6g,\"bc/share\":%.4f,\"margin/share\":%.4f,\"updates_per_s\":%.3f,"
+               "\"grad/critic_norm\":%.6g,\"bc/share\":%.4f,\"margin/share\":%.4f,"
+               "\"optim/skipped_steps\":%lld,\"updates_per_s\":%.3f,"
                "\"replay/size\":%zu,\"time\":%lld}\n",
                (long long)env_steps, (long long)updates, s.critic_loss, s.actor_loss, s.q_mean,
-               s.target_mean, s.critic_grad_norm, s.bc_share, s.margin_share, updates_per_s, buffer_size,
-               (long long)std::time(nullptr));
+               s.target_mean, s.critic_grad_norm, s.bc_share, s.margin_share,
+               (long long)skipped_steps, updates_per_s, buffer_size, (long long)std::time(nullptr));
   std::fflush(file_);
 }
 

@@ -87,6 +87,7 @@ struct InProcessTrainer::Impl {
   MetricsWriter metrics;
   std::vector<Transition> sample;
   int64_t env_steps = 0, episodes = 0, updates = 0, rejected_transitions = 0;
+  int64_t skipped_steps = 0;  // since this process started (not checkpointed)
   double updates_due = 0;
   std::deque<bool> recent;  // last 100 episode outcomes
   UpdateStats last;
@@ -180,10 +181,12 @@ void InProcessTrainer::Impl::learn() {
     const BatchSplit split = sampler.sample(b, sample);
     last = agent->update(sample, split.demo, update_rng);
     ++updates;
+    skipped_steps += last.skipped_steps;
     updates_due -= 1;
     if (tc.log_every_updates > 0 && updates % tc.log_every_updates == 0) {
       const double secs = std::chrono::duration<double>(Clock::now() - start).count();
-      metrics.update(env_steps, updates, last, updates / std::max(secs, 1e-9), buffer.size());
+      metrics.update(env_steps, updates, last, updates / std::max(secs, 1e-9), buffer.size(),
+                     skipped_steps);
     }
   }
 }

@@ -58,6 +58,9 @@ struct LearnerCounters {
   uint64_t weights_version = 0;    // last packed
   uint64_t curriculum_version = 0; // last broadcast
   int64_t rejected_batches = 0;    // replies whose transitions failed validation
+  // Optimiser steps skipped for a non-finite gradient since this process
+  // started (not checkpointed: a resumed learner counts afresh).
+  int64_t skipped_steps = 0;
 };
 
 class LearnerCore {

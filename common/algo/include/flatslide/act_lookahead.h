@@ -2,8 +2,10 @@
 // acting program makes it (actors, evaluator, tools, the robot bridge):
 // observation, the act-time vetoes (act_veto.h), PerObjectTd3Agent::act, and
 // with PerObjectTd3Config::lookahead > 0 the simulated look-ahead described
-// there. The look-ahead only reorders a greedy choice: an epsilon pick of
-// exploration is left as it is; no random numbers are drawn.
+// there. The look-ahead serves greedy acting only (evaluation, the bridge,
+// the actors' greedy episodes when cluster.yaml's actor.lookahead is on): an
+// exploring act (epsilon or delta above 0) is the agent's own, so training
+// data keeps its exploration. It draws no random numbers.
 #pragma once
 
 #include <random>

@@ -55,7 +55,7 @@ class ArbitraryTd3Agent : public Agent {
   void critic_view(const nn::CRef<float>& a, nn::Mat<float>& in, int dim) const;
   void targets(const FlatBatch& b, std::mt19937_64& rng, std::vector<float>& y);
   double critic_step(const FlatBatch& b, const std::vector<float>& y, UpdateStats& stats);
-  double actor_step(const FlatBatch& b);
+  double actor_step(const FlatBatch& b, int& skipped);
 
   AgentConfig config_;
   PrimitiveConfig bounds_;

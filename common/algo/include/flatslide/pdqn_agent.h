@@ -71,7 +71,7 @@ class PdqnAgent : public Agent {
   nn::Mat<float> q_of(td3::Net& q, const Passes& p, int states);
   void targets(const FlatBatch& b, std::vector<float>& y);
   double critic_step(const FlatBatch& b, const std::vector<float>& y, UpdateStats& stats);
-  double actor_step(const FlatBatch& b);
+  double actor_step(const FlatBatch& b, int& skipped);
 
   AgentConfig config_;
   PrimitiveConfig bounds_;

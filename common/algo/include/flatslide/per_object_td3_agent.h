@@ -132,10 +132,13 @@ struct PerObjectTd3Config {
   // drops nothing, stays stable and moves the slid object is taken (a
   // veto, Q still orders the objects); with it, the one of highest
   // r + lookahead_discount * max_k Q1(s', pi(s', o^k)) (0 after an end).
-  // Why: the critic ranks slides it cannot see through; at nine objects the
-  // step-limit episodes were mostly slides that made no progress.
-  int lookahead = 0;
-  bool lookahead_value = false;
+  // Greedy acting only (act_lookahead.h). Why: the critic ranks slides it
+  // cannot see through; at nine objects the step-limit episodes were mostly
+  // slides that made no progress. 3 by value: more candidates did worse
+  // (the critic's errors over more states), the veto alone turned falls
+  // into step limits (docs/learning.md).
+  int lookahead = 3;
+  bool lookahead_value = true;
   double lookahead_discount = 0.95;  // per step; train settings set it to replay.gamma
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
@@ -174,6 +177,7 @@ struct UpdateStats {
   double critic_grad_norm = 0;
   double bc_share = 0;      // share of the last actor update's samples cloned
   double margin_share = 0;  // share of the demonstration rows whose margin hinge is active (Q1)
+  int skipped_steps = 0;    // optimiser steps not taken: the gradient norm was not finite
   bool actor_updated = false;
 };
 

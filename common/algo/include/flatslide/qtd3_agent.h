@@ -50,7 +50,7 @@ class QTd3Agent : public Agent {
  private:
   void targets(const AgentBatch& b, std::mt19937_64& rng, std::vector<float>& y_omega,
                std::vector<float>& y_psi);
-  double psi_step(const AgentBatch& b, const std::vector<float>& y);
+  double psi_step(const AgentBatch& b, const std::vector<float>& y, int& skipped);
 
   PerObjectTd3Config config_;
   ObservationBuilder obs_;

@@ -23,8 +23,10 @@ class MetricsWriter {
   // `demo_start`: the episode began on a demonstration state.
   void episode(int64_t env_steps, int64_t episode, int objects, int targets, int actions,
                const std::string& end, int mu, bool demo_start);
+  // `skipped_steps`: optimiser steps skipped for a non-finite gradient so far
+  // (UpdateStats::skipped_steps summed by the caller).
   void update(int64_t env_steps, int64_t updates, const UpdateStats& s, double updates_per_s,
-              size_t buffer_size);
+              size_t buffer_size, int64_t skipped_steps);
   void eval(int64_t env_steps, int64_t updates, int objects, int targets, int episodes,
             double success_rate, double mean_actions, int falls);
   // An evaluation on a suite file.
