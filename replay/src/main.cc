@@ -12,52 +12,13 @@
 
 #include "flatslide/atomic_dir.h"
 #include "flatslide/cluster_config.h"
+#include "flatslide/demonstration_thread.h"
 #include "flatslide/demonstrations.h"
 #include "flatslide/process.h"
 #include "flatslide/process_main.h"
 
 namespace flatslide {
 namespace {
-
-// Records the expert demonstrations on a thread of its own (the expert's
-// look-ahead takes about half a second per episode, too long to block the
-// sample replies), handing finished episodes over under a mutex. Stopping
-// waits for the episode under way.
-class DemonstrationThread {
- public:
-  explicit DemonstrationThread(std::unique_ptr<DemonstrationRecorder> recorder)
-      : recorder_(std::move(recorder)), thread_([this] { work(); }) {}
-  ~DemonstrationThread() {
-    stop_ = true;
-    thread_.join();
-  }
-  std::vector<Transition> take() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return std::exchange(ready_, {});
-  }
-  bool done() const { return finished_; }
-  DemonstrationSummary summary() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return summary_;
-  }
-
- private:
-  void work() {
-    while (!stop_ && !recorder_->done()) {
-      std::vector<Transition> episode = recorder_->next();
-      std::lock_guard<std::mutex> lock(mutex_);
-      for (Transition& t : episode) ready_.push_back(std::move(t));
-      summary_ = recorder_->summary();
-    }
-    finished_ = true;
-  }
-  std::unique_ptr<DemonstrationRecorder> recorder_;
-  std::mutex mutex_;
-  std::vector<Transition> ready_;
-  DemonstrationSummary summary_;
-  std::atomic<bool> stop_{false}, finished_{false};
-  std::thread thread_;  // last: starts after the members it uses
-};
 
 struct ReplayProcess {
   ClusterSettings s;
@@ -75,6 +36,7 @@ struct ReplayProcess {
   std::vector<Transition> recorded;            // ... and what it recorded, for replay.demo_file
   uint64_t requests_served = 0, last_command = 0;
   uint64_t bad_transitions = 0, bad_requests = 0, bad_commands = 0;  // rejections logged
+  bool failed = false;  // stopping for an error: the exit status says so
 
   explicit ReplayProcess(ClusterSettings settings)
       : s(std::move(settings)), snapshot_dir(std::filesystem::path(s.cluster.run_dir) / "replay"),
@@ -99,9 +61,10 @@ struct ReplayProcess {
     if (load_demonstration_file()) return;
     log_line(who, "recording " + std::to_string(n) +
                       " expert demonstrations on a second thread while serving");
-    demos = std::make_unique<DemonstrationThread>(std::make_unique<DemonstrationRecorder>(
-        s.app, s.train.trainer.curriculum_config, n, s.replay.n_step, s.replay.gamma,
-        demo_info().seed));
+    demos = std::make_unique<DemonstrationThread>(
+        recorder_source(std::make_unique<DemonstrationRecorder>(
+            s.app, s.train.trainer.curriculum_config, n, s.replay.n_step, s.replay.gamma,
+            demo_info().seed)));
   }
 
   DemonstrationFileInfo demo_info() const { return demonstration_file_info(s); }
@@ -135,6 +98,14 @@ struct ReplayProcess {
     add_recorded(demos->take());
     if (!done) return;
     const DemonstrationSummary sum = demos->summary();
+    if (const std::string error = demos->error(); !error.empty()) {
+      log_line(who, "the demonstration recorder failed after " + std::to_string(sum.episodes) +
+                        " episodes: " + error + "; stopping (B_d is incomplete)");
+      demos.reset();
+      failed = true;
+      request_stop();
+      return;
+    }
     log_line(who, std::to_string(sum.episodes) + " demonstrations (" +
                       std::to_string(sum.successes) + " successful), " +
                       std::to_string(sum.transitions) + " transitions in B_d");
@@ -243,7 +214,7 @@ struct ReplayProcess {
     log_line(who, "lost batches " + std::to_string(f.lost_batches) + ", duplicates " +
                       std::to_string(f.duplicate_batches) + ", rejected transitions " +
                       std::to_string(f.rejected_transitions));
-    return 0;
+    return failed ? 1 : 0;
   }
 };
 

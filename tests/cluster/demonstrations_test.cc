@@ -1,12 +1,18 @@
 // The demonstration buffer's recording and its file (replay/demonstrations.h):
 // the recording does not depend on the number of threads, a file round trip
 // is exact, and a file that does not match, is cut short or is corrupt is
-// refused with a message naming the file and what is wrong.
+// refused with a message naming the file and what is wrong; the recording
+// thread (demonstration_thread.h) keeps a failure for the serving loop.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <thread>
 
+#include "flatslide/demonstration_thread.h"
 #include "flatslide/demonstrations.h"
 
 namespace flatslide {
@@ -98,6 +104,54 @@ TEST(DemonstrationsTest, ACorruptFileIsRefusedNamingIt) {
   }
   std::filesystem::resize_file(path, 50);
   EXPECT_THROW(read_demonstration_file(path, info), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace flatslide
+
+namespace flatslide {
+namespace {
+
+// Waits (at most 10 s: the test's own sources are instant) for the thread.
+bool wait_done(DemonstrationThread& t) {
+  for (int i = 0; i < 1000 && !t.done(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return t.done();
+}
+
+// A source of `n` one-transition episodes that throws at episode `fail_at`.
+DemonstrationThread::Source counting_source(int n, int fail_at) {
+  auto made = std::make_shared<int>(0);
+  return {[made, n] { return *made >= n; },
+          [made, fail_at] {
+            if (*made == fail_at) throw std::runtime_error("scene generation failed");
+            ++*made;
+            Transition t;
+            t.step = *made;
+            return std::vector<Transition>{t};
+          },
+          [made] {
+            DemonstrationSummary s;
+            s.episodes = *made;
+            return s;
+          }};
+}
+
+TEST(DemonstrationThreadTest, ACompleteRecordingHandsOverEveryEpisode) {
+  DemonstrationThread t(counting_source(5, -1));
+  ASSERT_TRUE(wait_done(t));
+  EXPECT_EQ(t.take().size(), 5u);
+  EXPECT_EQ(t.summary().episodes, 5);
+  EXPECT_EQ(t.error(), "");
+}
+
+TEST(DemonstrationThreadTest, AFailingSourceEndsTheRecordingWithItsError) {
+  DemonstrationThread t(counting_source(5, 2));
+  ASSERT_TRUE(wait_done(t));  // the process is still here: nothing terminated it
+  EXPECT_EQ(t.take().size(), 2u);
+  EXPECT_EQ(t.summary().episodes, 2);
+  EXPECT_EQ(t.error(), "scene generation failed");
 }
 
 }  // namespace
