@@ -167,7 +167,9 @@ struct LearnerProcess {
 
   int run(bool resume) {
     if (resume && std::filesystem::exists(readable_directory(checkpoint_dir) / "learner.txt")) {
-      core.load(checkpoint_dir);
+      load_with_fallback(
+          checkpoint_dir, [&](const std::filesystem::path& p) { core.load(p); },
+          [&](const std::string& why) { log_line(who, why); });
       log_line(who, "resumed " + checkpoint_dir.string() + " at update " +
                         std::to_string(core.counters().updates) + ", weights v" +
                         std::to_string(core.counters().weights_version));

@@ -47,7 +47,9 @@ struct ReplayProcess {
 
   void start(bool resume) {
     if (resume && std::filesystem::exists(readable_directory(snapshot_dir) / "service.txt")) {
-      service.load(snapshot_dir);
+      load_with_fallback(
+          snapshot_dir, [&](const std::filesystem::path& p) { service.load(p); },
+          [&](const std::string& why) { log_line(who, why); });
       const auto f = service.figures();
       log_line(who, "resumed the snapshot in " + snapshot_dir.string() + ": " +
                         std::to_string(f.train_size) + " train, " + std::to_string(f.demo_size) +

@@ -4,7 +4,7 @@ flatslide_test(cluster_test
   SOURCES demo_start_test.cc demonstrations_test.cc replay_service_test.cc actor_learner_test.cc
           evaluator_test.cc
   LIBS flatslide_actor flatslide_replay_service flatslide_learner flatslide_evaluator
-       flatslide_weights flatslide_expert flatslide_scenegen)
+       flatslide_weights flatslide_expert flatslide_scenegen flatslide_fsutil)
 
 # Actors on one network namespace, replay and learner on another (label
 # "netns": needs root and `ip netns`; skipped otherwise).

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "cluster_fixture.h"
+#include "flatslide/atomic_dir.h"
 #include "flatslide/replay_service.h"
 #include "flatslide/weights_codec.h"
 
@@ -213,6 +214,36 @@ TEST(LearnerCoreTest, ACheckpointRestoresWeightsCountersAndCurriculum) {
   EXPECT_EQ(b.counters().env_steps, 6);
   EXPECT_EQ(b.curriculum_mu(), a.curriculum_mu());
   EXPECT_EQ(b.next_weights().blob, a.next_weights().blob);
+}
+
+// What the learner program does on --resume (load_with_fallback): a newest
+// checkpoint whose networks file is cut short gives way to the previous
+// generation, and the note says which file failed.
+TEST(LearnerCoreTest, AHalfWrittenCheckpointFallsBackToThePreviousOne) {
+  const auto dir = fresh_dir("flatslide_learner_fallback");
+  LearnerCore a(world(), {}, small_learner_model(), small_learned(), dir / "a");
+  protocol::EpisodeResult r;
+  r.objects = 2;
+  r.end = "fell";
+  r.actions = 2;
+  a.on_episode(r);
+  a.save(dir / "checkpoint");  // 1 episode: becomes checkpoint.old
+  a.on_episode(r);
+  a.save(dir / "checkpoint");  // 2 episodes
+  std::filesystem::path weights;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint" / "agent")) {
+    if (e.path().extension() == ".bin") weights = e.path();
+  }
+  ASSERT_FALSE(weights.empty());
+  std::filesystem::resize_file(weights, std::filesystem::file_size(weights) / 2);
+  LearnerCore b(world(), {}, small_learner_model(), small_learned(), dir / "b");
+  std::string note;
+  load_with_fallback(
+      dir / "checkpoint", [&](const std::filesystem::path& p) { b.load(p); },
+      [&](const std::string& why) { note = why; });
+  EXPECT_EQ(b.counters().episodes, 1);
+  EXPECT_NE(note.find(weights.filename().string()), std::string::npos) << note;
+  EXPECT_NE(note.find("checkpoint.old"), std::string::npos) << note;
 }
 
 // actor -> replay -> learner -> weights -> actor, all in this process: the

@@ -72,7 +72,10 @@ TEST(AtomicDirTest, AnOverwriteKeepsExactlyTheNewContent) {
   write_one(root / "ckpt", "a.txt", "new a");
   EXPECT_EQ(get(root / "ckpt" / "a.txt"), "new a");
   EXPECT_EQ(names(root / "ckpt"), std::set<std::string>{"a.txt"});
-  EXPECT_EQ(names(root), std::set<std::string>{"ckpt"});  // no .old, no .tmp
+  EXPECT_EQ(names(root), (std::set<std::string>{"ckpt", "ckpt.old"}));  // no .tmp
+  EXPECT_EQ(get(root / "ckpt.old" / "a.txt"), "old a");  // the previous generation
+  write_one(root / "ckpt", "a.txt", "newest a");
+  EXPECT_EQ(get(root / "ckpt.old" / "a.txt"), "new a");  // one generation kept, not more
 }
 
 TEST(AtomicDirTest, AWriterThatThrowsLeavesThePreviousDirectoryIntact) {
@@ -117,7 +120,51 @@ TEST(AtomicDirTest, AfterACrashBetweenTheRenamesOldSurvivesUntilTheNewIsInPlace)
     put(tmp / "a.txt", "next");
   });
   EXPECT_EQ(get(root / "ckpt" / "a.txt"), "next");
-  EXPECT_EQ(names(root), std::set<std::string>{"ckpt"});
+  EXPECT_EQ(get(root / "ckpt.old" / "a.txt"), "previous");
+}
+
+// A loader that refuses the text "corrupt".
+void load_text(const fs::path& dir, std::string& into) {
+  const std::string text = get(dir / "a.txt");
+  if (text == "corrupt") throw std::runtime_error("bad checksum");
+  into = text;
+}
+
+TEST(LoadWithFallbackTest, AnUnreadableNewestFallsBackToThePreviousAndSaysWhy) {
+  const fs::path root = fresh_dir("fallback");
+  write_one(root / "ckpt", "a.txt", "first");
+  write_one(root / "ckpt", "a.txt", "second");
+  put(root / "ckpt" / "a.txt", "corrupt");
+  std::string loaded, note;
+  load_with_fallback(root / "ckpt", [&](const fs::path& p) { load_text(p, loaded); },
+                     [&](const std::string& why) { note = why; });
+  EXPECT_EQ(loaded, "first");
+  EXPECT_NE(note.find("bad checksum"), std::string::npos) << note;
+  EXPECT_NE(note.find("ckpt.old"), std::string::npos) << note;
+}
+
+TEST(LoadWithFallbackTest, AReadableNewestIsLoadedWithoutANote) {
+  const fs::path root = fresh_dir("fallback_ok");
+  write_one(root / "ckpt", "a.txt", "first");
+  write_one(root / "ckpt", "a.txt", "second");
+  std::string loaded, note;
+  load_with_fallback(root / "ckpt", [&](const fs::path& p) { load_text(p, loaded); },
+                     [&](const std::string& why) { note = why; });
+  EXPECT_EQ(loaded, "second");
+  EXPECT_EQ(note, "");
+}
+
+TEST(LoadWithFallbackTest, BothUnreadableNamesBothAndNoPreviousRethrows) {
+  const fs::path root = fresh_dir("fallback_both");
+  write_one(root / "ckpt", "a.txt", "corrupt");
+  std::string loaded;
+  const auto load = [&](const fs::path& p) { load_text(p, loaded); };
+  const auto quiet = [](const std::string&) {};
+  EXPECT_EQ(message_of([&] { load_with_fallback(root / "ckpt", load, quiet); }), "bad checksum");
+  write_one(root / "ckpt", "a.txt", "corrupt");
+  const std::string both = message_of([&] { load_with_fallback(root / "ckpt", load, quiet); });
+  EXPECT_NE(both.find("ckpt.old: bad checksum"), std::string::npos) << both;
+  EXPECT_EQ(loaded, "");
 }
 
 TEST(AtomicDirTest, AStaleTmpFromAnEarlierCrashIsIgnoredAndReplaced) {
@@ -131,7 +178,7 @@ TEST(AtomicDirTest, AStaleTmpFromAnEarlierCrashIsIgnoredAndReplaced) {
   });
   EXPECT_EQ(names(root / "ckpt"), std::set<std::string>{"a.txt"});
   EXPECT_EQ(get(root / "ckpt" / "a.txt"), "fresh");
-  EXPECT_EQ(names(root), std::set<std::string>{"ckpt"});
+  EXPECT_EQ(names(root), (std::set<std::string>{"ckpt", "ckpt.old"}));
 }
 
 TEST(AtomicDirTest, NestedSubdirectoriesAreWrittenAndSynced) {

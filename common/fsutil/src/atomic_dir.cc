@@ -73,17 +73,14 @@ void sync_tree(const fs::path& root) {
   sync_path(root);
 }
 
-// tmp (complete and synced) becomes dir. The previous complete copy is
-// always findable by readable_directory: as dir until the first rename, as
-// dir.old until the second. With dir missing, a dir.old left by an earlier
-// crash is that copy, so it stays until tmp is in place.
-//
-// dir.old is removed once the new dir is in place, not kept as a second
-// generation: the new copy is synced before it is renamed, so a power loss
-// cannot leave it empty; the loaders fall back only when dir is missing,
-// not when it is unreadable; and the replay snapshot and the trainer's
-// checkpoint hold whole replay buffers (hundreds of MB), which a kept
-// dir.old would double on disk for the whole run.
+// tmp (complete and synced) becomes dir, and the copy it replaces becomes
+// dir.old, the previous generation. The previous complete copy is always
+// findable by readable_directory: as dir until the first rename, as dir.old
+// after it. With dir missing, a dir.old left by an earlier crash is that
+// copy, so it stays. Why a kept generation: a copy that is complete on disk
+// can still be unreadable (a bad sector, a bug in a writer, a hand edit),
+// and load_with_fallback then has the one before it; the cost is a second
+// copy on disk (the replay snapshot of a 2-hour run: about 180 MB).
 void swap_in(const fs::path& tmp, const fs::path& dir, const fs::path& old) {
   if (path_exists(dir)) {
     remove_tree(old);
@@ -91,7 +88,6 @@ void swap_in(const fs::path& tmp, const fs::path& dir, const fs::path& old) {
   }
   rename_path(tmp, dir);
   sync_path(parent_of(dir));
-  remove_tree(old);
 }
 
 }  // namespace
@@ -127,6 +123,26 @@ void write_directory_atomically(const fs::path& dir_in, const Writer& write) {
 fs::path readable_directory(const fs::path& dir) {
   const fs::path old = with_suffix(without_trailing_slash(dir), ".old");
   return !path_exists(dir) && path_exists(old) ? old : dir;
+}
+
+void load_with_fallback(const fs::path& dir_in, const std::function<void(const fs::path&)>& load,
+                        const std::function<void(const std::string&)>& note) {
+  const fs::path dir = without_trailing_slash(dir_in);
+  const fs::path first = readable_directory(dir), old = with_suffix(dir, ".old");
+  try {
+    load(first);
+    return;
+  } catch (const std::exception& e) {
+    if (first == old || !path_exists(old)) throw;
+    note(first.string() + " could not be loaded (" + e.what() +
+         "); loading the previous generation " + old.string());
+    try {
+      load(old);
+    } catch (const std::exception& e2) {
+      throw std::runtime_error(first.string() + ": " + e.what() + "; and " + old.string() +
+                               ": " + e2.what());
+    }
+  }
 }
 
 void write_file_atomically(const fs::path& file, const Writer& write) {

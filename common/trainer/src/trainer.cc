@@ -45,10 +45,6 @@ ReplayConfig trainer_replay(ReplayConfig r, const TrainerConfig& t) {
   return r;
 }
 
-std::filesystem::path checkpoint_path(const std::string& out_dir) {
-  return readable_directory(std::filesystem::path(out_dir) / "checkpoint");
-}
-
 // A flat baseline's slots must hold every scene the run can draw.
 void check_slots(const AgentConfig& a, const TrainerConfig& t) {
   const bool flat = a.algorithm == Algorithm::kPdqn || a.algorithm == Algorithm::kMpdqn ||
@@ -308,7 +304,10 @@ EvalResult InProcessTrainer::run() {
   // A missing or bad suite file fails now, not after the training budget.
   if (!s.tc.eval_suite.empty()) load_suite_file(s.tc.eval_suite);
   if (s.tc.resume) {
-    s.load(checkpoint_path(s.tc.out_dir));
+    load_with_fallback(
+        std::filesystem::path(s.tc.out_dir) / "checkpoint",
+        [&](const std::filesystem::path& p) { s.load(p); },
+        [](const std::string& why) { std::fprintf(stderr, "train: %s\n", why.c_str()); });
   } else {
     s.record_demonstrations();
   }

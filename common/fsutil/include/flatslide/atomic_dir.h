@@ -2,15 +2,18 @@
 // new complete one, never a half-written or (after a power loss) empty one.
 //
 // A directory DIR is written as DIR.tmp, every file and directory under it
-// is fsynced, the previous DIR is renamed to DIR.old, DIR.tmp to DIR, the
-// parent is fsynced, and DIR.old is removed. A crash between the two renames
-// leaves DIR.old and no DIR: readable_directory() then answers DIR.old.
+// is fsynced, the previous DIR is renamed to DIR.old (replacing an older
+// DIR.old), DIR.tmp to DIR, and the parent is fsynced. DIR.old stays: the
+// previous generation, which load_with_fallback() loads when DIR does not.
+// A crash between the two renames leaves DIR.old and no DIR:
+// readable_directory() then answers DIR.old.
 //
 // Errors throw std::runtime_error naming the path and the system's reason.
 #pragma once
 
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace flatslide {
 
@@ -30,6 +33,16 @@ std::filesystem::path readable_directory(const std::filesystem::path& dir);
 // FILE is left as it was, FILE.tmp is removed and the exception propagates.
 void write_file_atomically(const std::filesystem::path& file,
                            const std::function<void(const std::filesystem::path& tmp)>& write);
+
+// load(readable_directory(DIR)); when that throws and DIR.old (the previous
+// generation) exists and was not the one tried, tells `note` which copy
+// failed and why, then load(DIR.old). Throws std::runtime_error naming both
+// copies and both reasons when neither loads; rethrows the first failure
+// when there is no previous generation. `load` should leave its object
+// whole either way (the second call overwrites what the first changed).
+void load_with_fallback(const std::filesystem::path& dir,
+                        const std::function<void(const std::filesystem::path&)>& load,
+                        const std::function<void(const std::string&)>& note);
 
 // fsync of one regular file or directory (its entries); throws on failure.
 void sync_path(const std::filesystem::path& path);
