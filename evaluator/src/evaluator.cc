@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "flatslide/nn/serialize.h"
 #include "flatslide/rollout.h"
@@ -35,6 +36,8 @@ struct EvaluatorCore::Impl {
   uint64_t round_version = 0;      // the version being evaluated (0: idle)
   int64_t round_updates = 0;
   std::size_t next_suite = 0;
+  std::size_t next_scene = 0;      // of the suite under way
+  EpisodeTally tally;              // of its episodes so far
   uint64_t last_done = 0;
   std::optional<protocol::WeightsPacket> waiting;  // due, arrived mid-round
 
@@ -48,6 +51,8 @@ struct EvaluatorCore::Impl {
     round_version = packet.version;
     round_updates = packet.learner_updates;
     next_suite = 0;
+    next_scene = 0;
+    tally = {};
     return true;
   }
 
@@ -98,7 +103,14 @@ std::optional<protocol::EvalReport> EvaluatorCore::run_next() {
   Impl& s = *impl_;
   if (s.round_version == 0) return std::nullopt;
   const Suite& suite = s.suites[s.next_suite];
-  const EpisodeTally t = run_agent_episodes(s.env, *s.agent, suite.scenes, s.app.seed);
+  if (s.next_scene < suite.scenes.size()) {  // a suite of no scenes reports at once
+    run_agent_episode(s.env, *s.agent, suite.scenes[s.next_scene], s.app.seed + s.next_scene,
+                      s.tally);
+    ++s.next_scene;
+  }
+  if (s.next_scene < suite.scenes.size()) return std::nullopt;
+  const EpisodeTally t = std::exchange(s.tally, {});
+  s.next_scene = 0;
   protocol::EvalReport r;
   r.weights_version = s.round_version;
   r.learner_updates = s.round_updates;

@@ -61,7 +61,7 @@ struct EvaluatorProcess {
                       (unsigned long long)r->weights_version, r->suite.c_str(),
                       100 * r->success_rate, r->mean_actions, r->falls);
         log_line(who, line);
-      } else {
+      } else if (!core.busy()) {
         weights.wait(std::chrono::milliseconds(200));
       }
       beat();

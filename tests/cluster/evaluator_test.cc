@@ -2,12 +2,21 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 
 #include "cluster_fixture.h"
 #include "flatslide/evaluator.h"
 
 namespace flatslide {
 namespace {
+
+// Episodes until a suite's report, or nothing once the round is over.
+std::optional<protocol::EvalReport> next_report(EvaluatorCore& eval) {
+  while (eval.busy()) {
+    if (auto r = eval.run_next()) return r;
+  }
+  return std::nullopt;
+}
 
 using namespace testing_support;
 
@@ -24,7 +33,9 @@ TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
   EXPECT_FALSE(eval.busy());
   ASSERT_TRUE(eval.offer(learner.next_weights(), &error)) << error;  // v2: due
   EXPECT_TRUE(eval.busy());
-  const auto r3 = eval.run_next();
+  EXPECT_FALSE(eval.run_next().has_value());  // one episode per call: r3's first of two
+  EXPECT_TRUE(eval.busy());
+  const auto r3 = next_report(eval);
   ASSERT_TRUE(r3.has_value());
   EXPECT_EQ(r3->suite, "r3");
   EXPECT_EQ(r3->episodes, 2);
@@ -32,11 +43,11 @@ TEST(EvaluatorCoreTest, DueVersionsAreScoredSuiteBySuite) {
   EXPECT_EQ(protocol::validate(*r3), "");
   ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v3: not due
   ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v4: due, waits for the round
-  ASSERT_TRUE(eval.run_next().has_value());
+  ASSERT_TRUE(next_report(eval).has_value());
   EXPECT_EQ(eval.last_evaluated_version(), 2u);
   EXPECT_TRUE(eval.busy());  // v4's round began
-  EXPECT_EQ(eval.run_next()->weights_version, 4u);
-  ASSERT_TRUE(eval.run_next().has_value());
+  EXPECT_EQ(next_report(eval)->weights_version, 4u);
+  ASSERT_TRUE(next_report(eval).has_value());
   EXPECT_FALSE(eval.busy());
   EXPECT_EQ(eval.last_evaluated_version(), 4u);
   ASSERT_TRUE(eval.offer(learner.next_weights(), &error));  // v5: not due

@@ -65,20 +65,22 @@ StepResult step_env(SlideEnv& env, const AgentAction& action) {
 EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<Scene>& scenes,
                                 uint64_t first_seed) {
   EpisodeTally t;
-  std::mt19937_64 rng;
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    env.reset(scenes[i]);
-    rng.seed(first_seed + i);
-    int slid = -1;
-    StepResult last;
-    while (!env.done()) {
-      const AgentAction action = agent.act(env, Exploration{}, rng);
-      slid = action.press ? -1 : action.slide.object;
-      last = step_env(env, action);
-    }
-    tally_episode(t, env, slid, last);
-  }
+  for (size_t i = 0; i < scenes.size(); ++i) run_agent_episode(env, agent, scenes[i], first_seed + i, t);
   return t;
+}
+
+void run_agent_episode(SlideEnv& env, Agent& agent, const Scene& scene, uint64_t seed,
+                       EpisodeTally& t) {
+  env.reset(scene);
+  std::mt19937_64 rng(seed);
+  int slid = -1;
+  StepResult last;
+  while (!env.done()) {
+    const AgentAction action = agent.act(env, Exploration{}, rng);
+    slid = action.press ? -1 : action.slide.object;
+    last = step_env(env, action);
+  }
+  tally_episode(t, env, slid, last);
 }
 
 AgentAction PerObjectTd3Learner::act(const SlideEnv& env, const Exploration& explore,

@@ -1,7 +1,9 @@
 // The evaluator's core: scores the live policy (the weights topic's latest
 // packet) greedily on fixed scene suites, every `every_versions` weight
 // versions (E, 2E, ...: version 1 is the untrained initialisation), one
-// suite per call so the process keeps answering its heartbeat in between.
+// episode per call so the process keeps its heartbeat while it works (a
+// nine-object episode with the look-ahead takes a second or two; a suite,
+// tens of seconds).
 // Plain C++: evaluator/src/main.cc moves its messages over DDS; tests call
 // it directly. Not thread-safe.
 //
@@ -45,7 +47,9 @@ class EvaluatorCore {
   // the newest such packet is kept): a slow evaluator skips versions
   // rather than never finishing a round.
   bool offer(const protocol::WeightsPacket& packet, std::string* error);
-  // Runs the next suite of the current round; nothing when idle.
+  // Runs the next episode of the current round; the suite's report when that
+  // episode ends a suite, nothing otherwise (and nothing when idle). Scene i
+  // of a suite is seeded as run_agent_episodes seeds it.
   std::optional<protocol::EvalReport> run_next();
   bool busy() const;
   uint64_t last_evaluated_version() const;

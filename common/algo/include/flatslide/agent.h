@@ -115,5 +115,8 @@ StepResult step_env(SlideEnv& env, const AgentAction& action);
 // scene i reset, the exploration generator seeded with first_seed + i.
 EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<Scene>& scenes,
                                 uint64_t first_seed);
+// One of them: `scene` with the generator seeded by `seed`, added to `t`.
+void run_agent_episode(SlideEnv& env, Agent& agent, const Scene& scene, uint64_t seed,
+                       EpisodeTally& t);
 
 }  // namespace flatslide
