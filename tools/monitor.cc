@@ -146,8 +146,11 @@ class Monitor {
     }
     line += " up:";
     for (const auto& [k, v] : seen_) {
+      // Silent: no heartbeat for three periods. Busy: beating, and its
+      // heartbeat says it is working (the evaluator during a round).
       const bool alive = seconds_since(v.at) < 3 * s_.cluster.status_period + 1;
-      line += " " + k + (alive ? "" : "(silent)");
+      const bool busy = value(v.report, "busy") > 0.5;
+      line += " " + k + (!alive ? "(silent)" : busy ? "(busy)" : "");
     }
     if (o_.line && !final) {
       std::fprintf(stderr, "\r%s\033[K", line.c_str());
