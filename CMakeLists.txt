@@ -12,7 +12,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings are errors in our own code only (flatslide_warnings is linked by
 # every target we write; system headers stay outside it).
 add_library(flatslide_warnings INTERFACE)
-target_compile_options(flatslide_warnings INTERFACE -Wall -Wextra -Werror)
+option(FLATSLIDE_WERROR "warnings are errors (off for compilers the code is not kept clean for)" ON)
+target_compile_options(flatslide_warnings INTERFACE -Wall -Wextra $<$<BOOL:${FLATSLIDE_WERROR}>:-Werror>)
+# The libFuzzer harnesses (fuzz/), for a clang build with sanitizers:
+# deploy/fuzz.sh configures build-fuzz/ with it on.
+option(FLATSLIDE_FUZZ "build the fuzz harnesses (clang)" OFF)
 
 find_package(mujoco 2.2 REQUIRED)
 # Debian's mujoco target names /usr/include/libqhull_r/ as an include
@@ -75,6 +79,10 @@ foreach(dir ${components})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+if(FLATSLIDE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Tests mirror the components: tests/<component>/CMakeLists.txt.
 file(GLOB test_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/tests/*)

@@ -89,7 +89,7 @@ class ReplayService {
   MixedSampler sampler_;
   std::deque<Transition> pending_;
   std::map<uint32_t, Sequence> sequences_;  // per actor id
-  uint64_t lost_ = 0, duplicates_ = 0, rejected_ = 0, dropped_ = 0;
+  uint64_t lost_ = 0, duplicates_ = 0, rejected_ = 0;
 };
 
 }  // namespace flatslide
