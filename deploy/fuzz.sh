@@ -48,7 +48,7 @@ for h in "${harnesses[@]}"; do
   rm -rf "$build/artifacts/$h"  # the last run's crash inputs were reported by it
   mkdir -p "$corpus/$h" "$build/artifacts/$h"
   limit=(-max_total_time="$seconds")
-  [ -n "$runs" ] && limit=(-runs="$runs")
+  [ -n "$runs" ] && limit=(-runs="$runs" -seed=1)  # bounded runs are repeatable (CI)
   log=$build/$h.log
   set +e
   ASAN_OPTIONS=detect_leaks=1 "$build/fuzz/${h}_fuzz" "${limit[@]}" -print_final_stats=1 \
