@@ -18,6 +18,7 @@
 #include "flatslide/replay_buffer.h"
 #include "flatslide/scene_file.h"
 #include "flatslide/weights_codec.h"
+#include "../tests/replay/replay_test_util.h"
 
 namespace {
 void put(const std::filesystem::path& file, const std::string& bytes) {
@@ -75,26 +76,7 @@ int main(int argc, char** argv) {
   put(dir / "network_weights" / "mlp", nn::serialize_weights(net));
   for (int n : {0, 2}) {
     ReplayBuffer b(plain_buffer_options(64));
-    for (int i = 0; i < n; ++i) {
-      Transition t;
-      for (int j = 0; j < 2; ++j) {
-        ObjectRecord o;
-        o.shape = {ShapeKind::kRectangle, 0.06, 0.05, 0.015};
-        o.pose = {-0.15 + 0.1 * j, 0.01 * i, 0.1};
-        o.z = 0.0075;
-        o.target = j == 0;
-        t.state.objects.push_back(o);
-      }
-      t.next = t.state;
-      t.next.objects[0].pose.x += 0.02;
-      t.action.chosen = {0, 0.02, 0.0};
-      t.action.executed_distance = 0.02;
-      t.action.executed = true;
-      t.reward.total = t.reward.sparse = t.n_step_return = -1;
-      t.discount = 0.95;
-      t.step = i;
-      b.insert(t);
-    }
+    for (int i = 0; i < n; ++i) b.insert(testing::make_transition(i, 2));
     std::ostringstream out;
     b.save(out);
     put(dir / "replay_snapshot" / ("transitions_" + std::to_string(n)), out.str());

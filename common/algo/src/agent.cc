@@ -65,7 +65,9 @@ StepResult step_env(SlideEnv& env, const AgentAction& action) {
 EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<Scene>& scenes,
                                 uint64_t first_seed) {
   EpisodeTally t;
-  for (size_t i = 0; i < scenes.size(); ++i) run_agent_episode(env, agent, scenes[i], first_seed + i, t);
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    run_agent_episode(env, agent, scenes[i], first_seed + i, t);
+  }
   return t;
 }
 
