@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "flatslide/act_lookahead.h"
 #include "flatslide/act_veto.h"
@@ -23,12 +24,14 @@ struct Rig {
     app.sim.primitive.keep_on_table = false;
     env_config = {app.sim, app.task, app.reward};
   }
-  PerObjectTd3Agent agent(int lookahead, bool by_value) const {
+  PerObjectTd3Agent agent(int lookahead, bool by_value, int depth = 1, int rollout = 0) const {
     PerObjectTd3Config c;
     c.actor = {{32, 32}, {32}, false};
     c.critic = {{32, 32}, {32}, false};
     c.lookahead = lookahead;
     c.lookahead_value = by_value;
+    c.lookahead_depth = depth;
+    c.lookahead_rollout = rollout;
     c.seed = 5;
     return PerObjectTd3Agent(obs.object_dim(), c, app.sim.primitive);
   }
@@ -139,6 +142,102 @@ TEST(ActLookaheadTest, ValueTakesTheHighestSimulatedReturn) {
     }
     EXPECT_EQ(choose(looking, rig.obs, env).object, best) << "scene " << seed;
   }
+}
+
+// max_k Q1 at fresh's state without vetoes, as the look-ahead's V(s').
+double value_at(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env) {
+  std::vector<float> x(env.states().size() * obs.object_dim());
+  obs.build(env.scene(), env.states(), x.data());
+  std::mt19937_64 rng(0);
+  const ActionChoice c = agent.act(x.data(), static_cast<int>(env.states().size()), {}, rng);
+  double v = -std::numeric_limits<double>::infinity();
+  for (float q : c.q) if (!std::isnan(q)) v = std::max(v, double(q));
+  return std::isfinite(v) ? v : 0.0;
+}
+
+// Brute force of the depth-d search: the best of c's `width` objects of
+// highest Q1 slid from env's state, each scored by r + gamma times the same
+// search one level shallower at its result (V at the last level).
+std::pair<int, double> searched(PerObjectTd3Agent& agent, ObservationBuilder& obs,
+                                const SlideEnv& env, const ActionChoice& c, int width, int depth,
+                                double gamma) {
+  std::vector<int> order = q_order(c);
+  if (order.size() > static_cast<size_t>(width)) order.resize(width);
+  std::pair<int, double> best{-1, -std::numeric_limits<double>::infinity()};
+  for (int k : order) {
+    SlideEnv fresh(env.config());
+    const StepResult r = slide_of(env, agent, c, k, fresh);
+    double score = r.reward.total;
+    if (r.end == EpisodeEnd::kSuccess) return {k, score};
+    if (!r.done()) {
+      double below = value_at(agent, obs, fresh);
+      if (depth > 1) {
+        const ActionChoice next = choose(agent, obs, fresh);
+        below = next.object >= 0 ? searched(agent, obs, fresh, next, width, depth - 1, gamma).second
+                                 : 0.0;
+      }
+      score += gamma * below;
+    }
+    if (score > best.second) best = {k, score};
+  }
+  return best;
+}
+
+// lookahead_depth 2: the choice of a brute-force two-slide search, and on
+// some scene not the one-slide choice (else the test shows nothing).
+TEST(ActLookaheadTest, DepthTwoTakesTheBestTwoSlideReturn) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, true);
+  PerObjectTd3Agent one = rig.agent(3, true);
+  PerObjectTd3Agent two = rig.agent(3, true, 2);
+  SlideEnv env(rig.env_config);
+  int differs = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    const int expected =
+        searched(plain, rig.obs, env, c0, 3, 2, two.config().lookahead_discount).first;
+    ASSERT_EQ(choose(two, rig.obs, env).object, expected) << "scene " << seed;
+    differs += choose(one, rig.obs, env).object != expected ? 1 : 0;
+  }
+  EXPECT_GT(differs, 0) << "two slides deep chose as one slide deep on every scene";
+}
+
+// lookahead_rollout 3: each candidate scored by its slide's reward plus the
+// discounted return of three greedy steps after it and V where they end.
+TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, true);
+  PerObjectTd3Agent one = rig.agent(3, true);
+  PerObjectTd3Agent rolling = rig.agent(3, true, 1, 3);
+  const double gamma = rolling.config().lookahead_discount;
+  SlideEnv env(rig.env_config);
+  int differs = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    std::vector<int> order = q_order(c0);
+    if (order.size() > 3) order.resize(3);
+    int best = -1;
+    double best_score = -std::numeric_limits<double>::infinity();
+    for (int k : order) {
+      SlideEnv fresh(env.config());
+      StepResult r = slide_of(env, plain, c0, k, fresh);
+      if (r.end == EpisodeEnd::kSuccess) { best = k; break; }
+      double score = r.reward.total, scale = gamma;
+      for (int i = 0; i < 3 && !r.done(); ++i) {
+        const ActionChoice a = choose(plain, rig.obs, fresh);
+        r = fresh.step(plain.to_slide(a));
+        score += scale * r.reward.total;
+        scale *= gamma;
+      }
+      if (!r.done()) score += scale * value_at(plain, rig.obs, fresh);
+      if (score > best_score) { best = k; best_score = score; }
+    }
+    ASSERT_EQ(choose(rolling, rig.obs, env).object, best) << "scene " << seed;
+    differs += choose(one, rig.obs, env).object != best ? 1 : 0;
+  }
+  EXPECT_GT(differs, 0) << "the rollout chose as V(s') alone on every scene";
 }
 
 TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {

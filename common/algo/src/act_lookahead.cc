@@ -24,6 +24,16 @@ std::vector<int> by_q(const ActionChoice& c) {
   return order;
 }
 
+// The greedy choice (vetoed) for `env`'s state: Q1 and pi of every object.
+ActionChoice greedy_choice(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
+                           std::vector<float>& columns) {
+  const int n = static_cast<int>(env.states().size());
+  columns.resize(static_cast<size_t>(n) * obs.object_dim());
+  obs.build(env.scene(), env.states(), columns.data());
+  std::mt19937_64 unused(0);  // greedy: act draws nothing
+  return agent.act(columns.data(), n, Exploration{}, unused, make_act_veto(env, agent));
+}
+
 // max_k Q1(s, o^k, pi(s, o^k)) over the slidable objects of `env`'s state.
 double state_value(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
                    std::vector<float>& columns) {
@@ -39,32 +49,6 @@ double state_value(PerObjectTd3Agent& agent, ObservationBuilder& obs, const Slid
   return std::isfinite(best) ? best : 0.0;
 }
 
-struct Outcome {
-  bool acceptable = false;  // dropped nothing, stable, executed, moved its object
-  bool success = false;
-  double score = 0;         // r + discount * V(s'), lookahead_value only
-};
-
-Outcome try_slide(PerObjectTd3Agent& agent, ObservationBuilder& obs, SlideEnv& twin,
-                  const SimState& start, const ActionChoice& candidate,
-                  std::vector<float>& columns) {
-  twin.reset(start);
-  const ObjectState before = twin.states().at(candidate.object);
-  const StepResult r = twin.step(agent.to_slide(candidate));
-  const ObjectState& after = r.states.at(candidate.object);
-  Outcome o;
-  o.success = r.end == EpisodeEnd::kSuccess;
-  o.acceptable = r.primitive.executed && !r.primitive.unstable && !r.status.any_fell &&
-                 std::hypot(after.pose.x - before.pose.x, after.pose.y - before.pose.y) >=
-                     kMovedNothingM;
-  const PerObjectTd3Config& c = agent.config();
-  if (c.lookahead_value) {
-    o.score = r.reward.total;
-    if (!r.done()) o.score += c.lookahead_discount * state_value(agent, obs, twin, columns);
-  }
-  return o;
-}
-
 ActionChoice candidate_of(const ActionChoice& chosen, int k) {
   ActionChoice c = chosen;
   c.object = k;
@@ -73,24 +57,103 @@ ActionChoice candidate_of(const ActionChoice& chosen, int k) {
   return c;
 }
 
+// What one search needs: the agent, the observation scratch, the twin.
+struct Search {
+  PerObjectTd3Agent& agent;
+  ObservationBuilder& obs;
+  SlideEnv& twin;
+  std::vector<float>& columns;
+};
+
+struct Best {
+  int object = -1;
+  double score = -std::numeric_limits<double>::infinity();
+};
+
+Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget);
+
+// The value of the twin's state with `left` steps of the episode left:
+// 0 when none is left (the step limit ends it); else V(s), or with
+// lookahead_rollout > 0 the discounted return of that many greedy (vetoed)
+// steps in the twin plus the discounted V of where they end.
+double leaf_value(Search& s, int left) {
+  const PerObjectTd3Config& c = s.agent.config();
+  const int steps = std::min(c.lookahead_rollout, left);
+  double total = 0, scale = 1;
+  for (int i = 0; i < steps; ++i) {
+    const ActionChoice a = greedy_choice(s.agent, s.obs, s.twin, s.columns);
+    if (a.object < 0) return total;
+    const StepResult r = s.twin.step(s.agent.to_slide(a));
+    total += scale * r.reward.total;
+    scale *= c.lookahead_discount;
+    if (r.done()) return total;
+  }
+  if (steps == left) return total;
+  return total + scale * state_value(s.agent, s.obs, s.twin, s.columns);
+}
+
+struct Outcome {
+  bool acceptable = false;  // dropped nothing, stable, executed, moved its object
+  bool success = false;
+  double score = 0;         // r + discount * (search below or leaf), lookahead_value only
+};
+
+// Slides `candidate` from `start` in the twin, with `budget` steps of the
+// episode left counting this one; by value, scores the result by
+// `depth - 1` more levels of search (leaf_value at the last level).
+Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidate, int depth,
+                  int budget) {
+  s.twin.reset(start);
+  const ObjectState before = s.twin.states().at(candidate.object);
+  const StepResult r = s.twin.step(s.agent.to_slide(candidate));
+  const ObjectState& after = r.states.at(candidate.object);
+  Outcome o;
+  o.success = r.end == EpisodeEnd::kSuccess;
+  o.acceptable = r.primitive.executed && !r.primitive.unstable && !r.status.any_fell &&
+                 std::hypot(after.pose.x - before.pose.x, after.pose.y - before.pose.y) >=
+                     kMovedNothingM;
+  const PerObjectTd3Config& c = s.agent.config();
+  if (!c.lookahead_value) return o;
+  o.score = r.reward.total;
+  const int left = budget - 1;
+  if (r.done() || left <= 0) return o;
+  double below = 0;
+  if (depth <= 1) {
+    below = leaf_value(s, left);
+  } else {
+    const SimState next = s.twin.save();
+    const ActionChoice inner = greedy_choice(s.agent, s.obs, s.twin, s.columns);
+    const Best b = inner.object >= 0 ? best_of(s, next, inner, depth - 1, left) : Best{};
+    below = b.object >= 0 ? b.score : 0.0;
+  }
+  o.score += c.lookahead_discount * below;
+  return o;
+}
+
+// The best of `choice`'s `lookahead` objects of highest Q1, each slid from
+// `at`; a simulated success ends the search at once.
+Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget) {
+  std::vector<int> order = by_q(choice);
+  order.resize(std::min(order.size(), static_cast<size_t>(s.agent.config().lookahead)));
+  const bool by_value = s.agent.config().lookahead_value;
+  Best best;
+  for (int k : order) {
+    const Outcome o = try_slide(s, at, candidate_of(choice, k), depth, budget);
+    if (o.success) return Best{k, o.score};
+    if (!by_value && o.acceptable) return Best{k, 0.0};
+    if (by_value && o.score > best.score) best = Best{k, o.score};
+  }
+  return best;
+}
+
 void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
                 ActionChoice& choice, std::vector<float>& columns) {
-  std::vector<int> order = by_q(choice);
-  if (order.empty()) return;
-  order.resize(std::min(order.size(), static_cast<size_t>(agent.config().lookahead)));
-  const SimState start = env.save();
   SlideEnv twin(env.config());
-  const bool by_value = agent.config().lookahead_value;
-  int best = -1;
-  double best_score = -std::numeric_limits<double>::infinity();
-  for (int k : order) {
-    const ActionChoice candidate = candidate_of(choice, k);
-    const Outcome o = try_slide(agent, obs, twin, start, candidate, columns);
-    if (o.success) { best = k; break; }
-    if (!by_value && o.acceptable) { best = k; break; }
-    if (by_value && o.score > best_score) { best = k; best_score = o.score; }
-  }
-  if (best >= 0) choice = candidate_of(choice, best);
+  Search s{agent, obs, twin, columns};
+  const int depth = agent.config().lookahead_value ? agent.config().lookahead_depth : 1;
+  const int budget = env.config().task.max_steps - env.steps();
+  const Best best = best_of(s, env.save(), choice, depth, budget);
+  if (best.object >= 0) choice = candidate_of(choice, best.object);
 }
 
 }  // namespace

@@ -139,6 +139,16 @@ struct PerObjectTd3Config {
   // into step limits (docs/learning.md).
   int lookahead = 3;
   bool lookahead_value = true;
+  // Slides deep the by-value look-ahead searches: 1 scores each candidate by
+  // r + discount * V(s'); d > 1 scores it by r + discount * the best of the
+  // greedy choice's `lookahead` candidates at s', searched d - 1 deep
+  // (lookahead^d slides per act at most; a simulated success stops a level).
+  int lookahead_depth = 1;
+  // By value, the last level's V(s') becomes the discounted return of this
+  // many greedy (vetoed) steps in the twin from s' plus the discounted V of
+  // where they end (0 = V(s') alone). Every score stops at the episode's
+  // step limit: a state with no step left is worth 0.
+  int lookahead_rollout = 0;
   double lookahead_discount = 0.95;  // per step; train settings set it to replay.gamma
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
