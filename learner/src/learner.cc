@@ -176,9 +176,16 @@ void LearnerCore::load(const std::filesystem::path& dir_in) {
   read("weights_version", c.weights_version);
   read("curriculum_version", c.curriculum_version);
   read("rejected_batches", c.rejected_batches);
-  read("update_rng", s.update_rng);
-  if (s.curriculum) s.curriculum->restore(read_curriculum_state(in, file));
-  s.agent->load(dir / "agent");
+  std::mt19937_64 update_rng;
+  read("update_rng", update_rng);
+  std::optional<CurriculumState> curriculum;
+  if (s.curriculum) curriculum = read_curriculum_state(in, file);
+  // All or nothing: a bad agent file or curriculum leaves the core as it was.
+  keep_agent_on_failure(*s.agent, [&] {
+    s.agent->load(dir / "agent");
+    if (curriculum) s.curriculum->restore(*curriculum);
+  });
+  s.update_rng = update_rng;
   c.skipped_steps = s.counters.skipped_steps;
   s.counters = c;
   s.last_checkpoint_updates = c.updates;

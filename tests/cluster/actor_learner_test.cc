@@ -2,6 +2,8 @@
 // three of actor -> replay -> learner -> weights -> actor in one process.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <functional>
 
 #include "cluster_fixture.h"
@@ -244,6 +246,52 @@ TEST(LearnerCoreTest, AHalfWrittenCheckpointFallsBackToThePreviousOne) {
   EXPECT_EQ(b.counters().episodes, 1);
   EXPECT_NE(note.find(weights.filename().string()), std::string::npos) << note;
   EXPECT_NE(note.find("checkpoint.old"), std::string::npos) << note;
+}
+
+// A checkpoint with a cut networks file: load() throws and the core keeps
+// its own weights, counters and curriculum (the checkpoint's differ in all).
+TEST(LearnerCoreTest, AFailedLoadLeavesTheCoreAsItWas) {
+  const auto dir = fresh_dir("flatslide_learner_atomic");
+  LearnerConfig c;
+  c.batch_size = 8;
+  LearnerModel m = small_learner_model();
+  m.curriculum.window = 2;
+  LearnerCore a(world(), c, m, small_learned(), dir / "a");
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
+  std::vector<Transition> batch;
+  protocol::TransitionBatch b;
+  while (batch.size() < 8) {
+    actor.step();
+    while (actor.take_batch(b)) batch.insert(batch.end(), b.transitions.begin(), b.transitions.end());
+  }
+  batch.resize(8);
+  for (int i = 0; i < 3; ++i) a.train(batch, 0);
+  protocol::EpisodeResult r;
+  r.objects = 2;
+  r.success = true;
+  r.end = "success";
+  r.actions = 3;
+  r.greedy = true;
+  for (int i = 0; i < 2; ++i) a.on_episode(r);
+  a.save(dir / "checkpoint");
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "checkpoint" / "agent")) {
+    if (e.path().extension() == ".bin") files.push_back(e.path());
+  }
+  ASSERT_GE(files.size(), 2u);
+  std::sort(files.begin(), files.end());
+  std::filesystem::resize_file(files.back(), std::filesystem::file_size(files.back()) / 2);
+
+  LearnerCore fresh(world(), c, m, small_learned(), dir / "b");
+  const std::string blob_before = fresh.next_weights().blob;
+  const int mu_before = fresh.curriculum_mu();
+  ASSERT_NE(mu_before, a.curriculum_mu());
+  ASSERT_FALSE(blob_before == a.next_weights().blob);
+  EXPECT_THROW(fresh.load(dir / "checkpoint"), std::exception);
+  EXPECT_TRUE(fresh.next_weights().blob == blob_before) << "the weights changed";
+  EXPECT_EQ(fresh.curriculum_mu(), mu_before);
+  EXPECT_EQ(fresh.counters().episodes, 0);
+  EXPECT_EQ(fresh.counters().updates, 0);
 }
 
 // actor -> replay -> learner -> weights -> actor, all in this process: the

@@ -222,6 +222,34 @@ TEST(InProcessTrainerTest, KeepsTheWeightsOfTheBestEvaluation) {
   EXPECT_DOUBLE_EQ(again.success_rate, best.eval_success_rate);
 }
 
+// A checkpoint whose train buffer is cut short (and no previous generation):
+// the resume fails naming the file, and the trainer keeps its own networks
+// (the agent files, read before the buffer, are not half taken).
+TEST(InProcessTrainerTest, AFailedResumeLeavesTheTrainerAsItWas) {
+  TrainerConfig t = short_run(::testing::TempDir() + "/flatslide_trainer_atomic");
+  std::filesystem::remove_all(t.out_dir);
+  t.env_steps = 100;
+  {
+    InProcessTrainer part(AppConfig{}, t, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
+    part.run();
+  }
+  const std::filesystem::path ckpt = std::filesystem::path(t.out_dir) / "checkpoint";
+  std::filesystem::remove_all(t.out_dir + "/checkpoint.old");
+  std::filesystem::resize_file(ckpt / "train.replay",
+                               std::filesystem::file_size(ckpt / "train.replay") / 2);
+  t.resume = true;
+  InProcessTrainer resumed(AppConfig{}, t, PerObjectTd3Config{}, ObservationConfig{}, ReplayConfig{});
+  const std::vector<float> before = actor_weights(resumed);
+  try {
+    resumed.run();
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("replay"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(actor_weights(resumed) == before) << "the networks changed";
+  EXPECT_EQ(resumed.agent().updates(), 0);
+}
+
 TEST(InProcessTrainerTest, ResumingWithoutACheckpointSaysSo) {
   TrainerConfig t = short_run(::testing::TempDir() + "/flatslide_trainer_none");
   std::filesystem::remove_all(t.out_dir);

@@ -3,6 +3,8 @@
 #include "flatslide/agent.h"
 
 #include <array>
+#include <atomic>
+#include <unistd.h>
 #include <stdexcept>
 
 #include "flatslide/act_lookahead.h"
@@ -29,6 +31,23 @@ std::optional<Algorithm> parse_algorithm(std::string_view name) {
 
 std::optional<AgentAction> Agent::random_action(const SlideEnv&, std::mt19937_64&) {
   return std::nullopt;
+}
+
+void keep_agent_on_failure(Agent& agent, const std::function<void()>& load) {
+  static std::atomic<int> serial{0};
+  const std::filesystem::path backup =
+      std::filesystem::temp_directory_path() /
+      ("flatslide_agent_backup_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
+  std::filesystem::remove_all(backup);
+  agent.save(backup);
+  try {
+    load();
+  } catch (...) {
+    agent.load(backup);
+    std::filesystem::remove_all(backup);
+    throw;
+  }
+  std::filesystem::remove_all(backup);
 }
 
 std::unique_ptr<Agent> make_agent(const AgentConfig& c, const ObservationConfig& observation,

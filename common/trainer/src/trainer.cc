@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "flatslide/atomic_dir.h"
@@ -419,19 +420,43 @@ void InProcessTrainer::Impl::load(const std::filesystem::path& dir) {
   auto read = [&](const char* name, auto& value) {
     if (!(in >> key >> value) || key != name) fail(std::string("expected '") + name + " ...'");
   };
-  read("env_steps", env_steps);
-  read("episodes", episodes);
-  read("updates", updates);
-  read("updates_due", updates_due);
+  int64_t steps = 0, eps = 0, ups = 0, rejected = 0;
+  double due = 0;
+  std::mt19937_64 rng;
+  read("env_steps", steps);
+  read("episodes", eps);
+  read("updates", ups);
+  read("updates_due", due);
   read("carry", carry);
-  read("rejected", rejected_transitions);
-  read("update_rng", update_rng);
-  if (curriculum) curriculum->restore(read_curriculum_state(in, (dir / "trainer.txt").string()));
-  agent->load(dir / "agent");
-  std::ifstream train_in(dir / "train.replay", std::ios::binary);
-  buffer.load(train_in);
-  std::ifstream demo_in(dir / "demo.replay", std::ios::binary);
-  demo.load(demo_in);
+  read("rejected", rejected);
+  read("update_rng", rng);
+  std::optional<CurriculumState> course;
+  if (curriculum) course = read_curriculum_state(in, (dir / "trainer.txt").string());
+  // All or nothing: a bad file leaves the agent, both buffers and the
+  // curriculum as they were (buffers kept in memory, small before a resume).
+  std::stringstream train_was, demo_was;
+  buffer.save(train_was);
+  demo.save(demo_was);
+  keep_agent_on_failure(*agent, [&] {
+    try {
+      agent->load(dir / "agent");
+      std::ifstream train_in(dir / "train.replay", std::ios::binary);
+      buffer.load(train_in);
+      std::ifstream demo_in(dir / "demo.replay", std::ios::binary);
+      demo.load(demo_in);
+      if (course) curriculum->restore(*course);
+    } catch (...) {
+      buffer.load(train_was);
+      demo.load(demo_was);
+      throw;
+    }
+  });
+  env_steps = steps;
+  episodes = eps;
+  updates = ups;
+  updates_due = due;
+  rejected_transitions = rejected;
+  update_rng = rng;
   sampler.set_carry(carry);
 }
 

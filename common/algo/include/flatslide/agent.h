@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <random>
@@ -102,6 +103,12 @@ class Agent {
 
 // "NAME/v1;object_dim=D;PART=describe();..." over agent.acting_networks().
 std::string describe_acting_networks(Agent& agent, int object_dim);
+
+// Runs `load`, which may change `agent` (its load(), and anything else a
+// checkpoint restores) and throw: when it throws, `agent` is put back as it
+// was before (from a copy saved to a temporary directory first) and the
+// exception goes on. What makes a checkpoint's load all-or-nothing.
+void keep_agent_on_failure(Agent& agent, const std::function<void()>& load);
 
 // Builds the configured agent. Throws std::invalid_argument on a bad setting.
 std::unique_ptr<Agent> make_agent(const AgentConfig& config, const ObservationConfig& observation,
