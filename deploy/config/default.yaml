@@ -52,6 +52,7 @@ task:                          # success judgement
 reward:                        # r = r_sparse + extra_weight * r_e + r_fall + r_shape
   sparse: true                 # bool, -1 per step unless the step succeeds
   extra: true                  # bool, add the extra reward r_e = n_t / n_0
+  extra_reading: own_goal      # own_goal (ours: each other target's distance to its own goal) | toward_t1 (the paper's text: to T1's goal position; flatslide/task.h)
   extra_weight: 1.0            # unitless, weight of the extra reward
   fall_penalty: 15.0           # reward units, -fall_penalty on the step an object falls (0 = off)
   shaping_weight: 5.0          # reward per m, potential-based shaping on target goal distances (0 = off)

@@ -60,6 +60,7 @@ void for_each_field(const AppConfig& a, const AppConfig& b, F&& f) {
   FIELD("reward.fall_penalty", reward.fall_penalty);
   FIELD("reward.shaping_weight", reward.shaping_weight);
   FIELD("reward.shaping_cap", reward.shaping_cap);
+  FIELD("reward.extra_reading", reward.extra_reading);
   FIELD("table.size_x", table.size_x);
   FIELD("table.size_y", table.size_y);
   FIELD("table.graspable_edges", table.graspable);
@@ -91,7 +92,7 @@ AppConfig perturbed() {
   c.sim.workspace = {{0.01, -0.2500000000000001}, 0.55, 0.03, {-0.3, 0.3, -0.25, 0.26}};
   c.sim.primitive = {0.02, 0.2 / 3, false, 0.0125, false};
   c.task = {0.3, 0.015, 20};
-  c.reward = {false, false, 0.5, 3.0, 2.0, 0.4};
+  c.reward = {false, false, 0.5, 3.0, 2.0, 0.4, ExtraReading::kTowardT1};
   c.table.size_x = 0.45;
   c.table.size_y = 1.0 / 3.0;
   c.table.graspable = {true, false, true, false};

@@ -147,6 +147,30 @@ TEST(ExtraReward, FallenTargetDoesNotCountAsCloser) {
   EXPECT_EQ(tracker.step(kStart, kOneGraspable, after).extra, 0.0);
 }
 
+// The paper's literal reading: distances to T1's position after its step.
+// Target 1 moved toward T1 while its own goal distance grew (0.10 -> 0.12);
+// target 2 came closer by both readings.
+TEST(ExtraReward, TowardT1CountsTheTargetsThatCameCloserToT1sGoalPosition) {
+  std::vector<ObjectState> start = still(4), after = still(4);
+  start[0].pose = {0.30, 0.0, 0};
+  start[1].pose = {0.00, 0.0, 0};
+  start[2].pose = {0.10, 0.0, 0};
+  after[0].pose = {0.40, 0.0, 0};  // T1 slid to its goal: T_1g
+  after[1].pose = {0.20, 0.0, 0};  // 0.40 -> 0.20 from T_1g
+  after[2].pose = {0.25, 0.0, 0};  // 0.30 -> 0.15 from T_1g
+  const TaskStatus next =
+      status_of({{true, true, 0.0}, {true, false, 0.12}, {true, false, 0.05}, {false, false, 0.05}});
+  RewardConfig c = config(true, true);
+  c.extra_reading = ExtraReading::kTowardT1;
+  RewardTracker literal(kStart, start, c);
+  EXPECT_DOUBLE_EQ(literal.step(kStart, next, after).extra, 1.0);  // targets 1 and 2
+  RewardTracker ours(kStart, start, config(true, true));
+  EXPECT_DOUBLE_EQ(ours.step(kStart, next, after).extra, 0.5);     // target 2 alone
+  after[1].fell = true;  // the literal reading counts a fallen target too
+  RewardTracker fallen(kStart, start, c);
+  EXPECT_DOUBLE_EQ(fallen.step(kStart, next, after).extra, 1.0);
+}
+
 TEST(RewardTracker, RecordsStartPositions) {
   std::vector<ObjectState> states = still(4);
   states[2].pose = {0.05, -0.02, 0.3};

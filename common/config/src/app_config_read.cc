@@ -90,6 +90,9 @@ void read_reward(const YamlNode& node, RewardConfig& c) {
   MapReader r(node);
   r.read("sparse", c.sparse);
   r.read("extra", c.extra);
+  if (auto n = r.get("extra_reading")) {
+    c.extra_reading = read_enum(*n, kAllExtraReadings, extra_reading_name);
+  }
   r.read("extra_weight", c.extra_weight, closed(0, 100));
   r.read("fall_penalty", c.fall_penalty, closed(0, 1000));
   r.read("shaping_weight", c.shaping_weight, closed(0, 1000));

@@ -97,6 +97,8 @@ void write_task(YAML::Emitter& out, const TaskConfig& task, const RewardConfig& 
   begin(out, "reward");
   put(out, "sparse", reward.sparse);
   put(out, "extra", reward.extra);
+  out << YAML::Key << "extra_reading" << YAML::Value
+      << std::string(extra_reading_name(reward.extra_reading));
   put(out, "extra_weight", reward.extra_weight);
   put(out, "fall_penalty", reward.fall_penalty);
   put(out, "shaping_weight", reward.shaping_weight);

@@ -1,6 +1,7 @@
-#include <algorithm>
 #include "flatslide/reward.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +32,18 @@ RewardTracker::RewardTracker(const TaskStatus& initial,
   }
 }
 
+bool RewardTracker::came_closer(size_t i, int t1, const TaskStatus& after,
+                                const std::vector<ObjectState>& after_states) const {
+  if (config_.extra_reading == ExtraReading::kOwnGoal) {
+    return after.objects[i].goal_distance < start_goal_distance_[i] && !after_states[i].fell;
+  }
+  const Pose2& goal = after_states[t1].pose;  // T_1g
+  const Pose2& now = after_states[i].pose;
+  const double d1 = std::hypot(start_positions_[i].x - goal.x, start_positions_[i].y - goal.y);
+  const double d2 = std::hypot(now.x - goal.x, now.y - goal.y);
+  return d2 < d1;
+}
+
 double RewardTracker::extra_for(int t1, const TaskStatus& after,
                                 const std::vector<ObjectState>& after_states) const {
   int n0 = 0;
@@ -38,8 +51,7 @@ double RewardTracker::extra_for(int t1, const TaskStatus& after,
   for (size_t i = 0; i < target_.size(); ++i) {
     if (!target_[i] || static_cast<int>(i) == t1) continue;
     ++n0;
-    const bool closer = after.objects[i].goal_distance < start_goal_distance_[i];
-    if (closer && !after_states[i].fell) ++nt;
+    if (came_closer(i, t1, after, after_states)) ++nt;
   }
   return n0 == 0 ? 0.0 : static_cast<double>(nt) / n0;
 }

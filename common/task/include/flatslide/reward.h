@@ -35,7 +35,9 @@ struct StepReward {
 // earns nothing again, and one already graspable at episode start never
 // pays. Whether the extra reward is on does not change which targets have
 // paid. The exclusion of fallen targets from n_t is ours: a target that fell
-// off past the edge is not "closer to its goal".
+// off past the edge is not "closer to its goal". That is the default
+// reading, ExtraReading::kOwnGoal; kTowardT1 reads the paper's text
+// literally (task.h).
 //
 // Not thread-safe (one tracker per episode and thread).
 class RewardTracker {
@@ -60,6 +62,9 @@ class RewardTracker {
  private:
   double potential(const TaskStatus& s) const;  // Phi of the shaping term
   double extra_for(int t1, const TaskStatus& after,
+                   const std::vector<ObjectState>& after_states) const;
+  // Whether target i counts in n_t for T1 (RewardConfig::extra_reading).
+  bool came_closer(size_t i, int t1, const TaskStatus& after,
                    const std::vector<ObjectState>& after_states) const;
 
   RewardConfig config_;

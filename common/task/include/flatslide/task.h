@@ -21,6 +21,21 @@ struct TaskConfig {
   int max_steps = 15;               // actions per episode before failure
 };
 
+// How the extra reward's distances d1, d2 are read (section 4.3; reward.h).
+//   own_goal (ours): target i's distance to its own goal (the nearest
+//     graspable placement) at episode start and after the step; a fallen
+//     target never counts.
+//   toward_t1 (the paper's text, literally): target i's distance to T1's
+//     goal position T_1g (T1's centroid after the step that made it
+//     graspable), from i's start position p_i and from its position p'_i
+//     after that step; a fallen target counts like any other.
+enum class ExtraReading { kOwnGoal, kTowardT1 };
+inline constexpr std::array<ExtraReading, 2> kAllExtraReadings = {ExtraReading::kOwnGoal,
+                                                                  ExtraReading::kTowardT1};
+inline std::string_view extra_reading_name(ExtraReading r) {
+  return r == ExtraReading::kOwnGoal ? "own_goal" : "toward_t1";
+}
+
 struct RewardConfig {
   bool sparse = true;               // -1 per step unless the step succeeds
   bool extra = true;                // the extra reward r_e = n_t / n_0
@@ -40,6 +55,7 @@ struct RewardConfig {
   // success. Units: reward per metre. 0 switches it off.
   double shaping_weight = 5.0;
   double shaping_cap = 0.5;          // m
+  ExtraReading extra_reading = ExtraReading::kOwnGoal;  // how r_e's d1, d2 are read
 };
 
 // Where one object is after a step (table frame), as the simulator saw it.
