@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "flatslide/app_config.h"
 #include "flatslide/train_settings.h"
 #include "flatslide/yaml_fields.h"
 
@@ -26,6 +27,41 @@ TEST(TrainSettingsTest, DefaultFileHoldsExactlyTheDefaults) {
   EXPECT_EQ(dump_train_settings(from_file), dump_train_settings(TrainSettings{}));
 }
 
+// deploy/config/paper/: the paper's task and method as written, our
+// defaults elsewhere (the keys it leaves out).
+TEST(PaperProfileTest, TakesOutWhatWeAddedAndKeepsTheRest) {
+  const std::filesystem::path dir =
+      std::filesystem::path(default_train_settings_path()).parent_path() / "paper";
+  const AppConfig world = load_app_config((dir / "default.yaml").string());
+  EXPECT_FALSE(world.sim.primitive.keep_on_table);
+  EXPECT_FALSE(world.sim.primitive.guard_shoved);
+  EXPECT_EQ(world.sim.primitive.d_min, 0.0);
+  EXPECT_EQ(world.reward.extra_reading, ExtraReading::kTowardT1);
+  EXPECT_EQ(world.reward.fall_penalty, 0.0);
+  EXPECT_EQ(world.reward.shaping_weight, 0.0);
+  EXPECT_TRUE(world.reward.sparse && world.reward.extra);
+  const AppConfig ours;
+  EXPECT_EQ(world.task.max_steps, ours.task.max_steps);
+  EXPECT_EQ(world.sim.physics.timestep, ours.sim.physics.timestep);
+  EXPECT_EQ(world.sim.primitive.d_max, ours.sim.primitive.d_max);
+
+  const TrainSettings paper = load_train_settings((dir / "train.yaml").string());
+  const PerObjectTd3Config& a = paper.agent;
+  EXPECT_EQ(a.bc_weight, 0.0);
+  EXPECT_FALSE(a.bc_demo_unfiltered);
+  EXPECT_EQ(a.margin_weight, 0.0);
+  EXPECT_FALSE(a.critic_displacement);
+  EXPECT_EQ(a.veto_drag_m, 0.0);
+  EXPECT_FALSE(a.veto_graspable);
+  EXPECT_EQ(a.lookahead, 0);
+  EXPECT_TRUE(a.search_d.empty() && a.search_theta.empty());
+  const TrainSettings defaults;
+  EXPECT_EQ(paper.replay.gamma, defaults.replay.gamma);
+  EXPECT_EQ(paper.replay.n_step, defaults.replay.n_step);
+  EXPECT_EQ(paper.agent.actor_lr, defaults.agent.actor_lr);
+  EXPECT_EQ(paper.trainer.curriculum_config.max_objects, defaults.trainer.curriculum_config.max_objects);
+}
+
 TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   TrainSettings s;
   s.trainer.env_steps = 123;
@@ -38,6 +74,8 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.search_d = {0.05, 0.125};
   s.agent.search_theta = {0.3};
   s.agent.critic_displacement = true;
+  s.agent.lookahead_depth = 2;
+  s.agent.lookahead_rollout = 5;
   s.agent.veto_drag_m = 0.004;
   s.agent.veto_graspable = true;
   s.agent.margin_weight = 0.7;
