@@ -33,6 +33,7 @@ void read_replay(const YamlNode& node, ReplayProcessConfig& c) {
   c.service.pending_limit = static_cast<std::size_t>(pending);
   r.read("demo_episodes", c.demo_episodes, 0, 100000);
   r.read("demo_file", c.demo_file);
+  r.read("demo_seed", c.demo_seed);
   r.read("samples_per_insert", c.samples_per_insert, closed(0, 100000));
   r.read("tolerance", c.tolerance, closed(1, 1e9));
   int min_size = static_cast<int>(c.min_size_to_sample);
@@ -140,7 +141,7 @@ std::unique_ptr<Agent> make_configured_agent(const ClusterSettings& s) {
 DemonstrationFileInfo demonstration_file_info(const ClusterSettings& s) {
   DemonstrationFileInfo info;
   info.episodes = s.cluster.replay.demo_episodes;
-  info.seed = s.app.seed ^ 0xD3D0;
+  info.seed = s.cluster.replay.demo_seed != 0 ? s.cluster.replay.demo_seed : s.app.seed ^ 0xD3D0;
   info.n_step = s.replay.n_step;
   info.gamma = s.replay.gamma;
   info.settings = demonstration_settings(s.app, s.train.trainer.curriculum_config);

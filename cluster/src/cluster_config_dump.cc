@@ -47,7 +47,8 @@ void dump_processes(std::ostream& o, const ClusterConfig& c) {
     << "\n  lookahead: " << (a.lookahead ? "true" : "false") << "\n";
   const ReplayProcessConfig& r = c.replay;
   o << "replay:\n  pending_limit: " << r.service.pending_limit << "\n  demo_episodes: "
-    << r.demo_episodes << "\n  demo_file: " << quoted(r.demo_file) << "\n  samples_per_insert: "
+    << r.demo_episodes << "\n  demo_file: " << quoted(r.demo_file) << "\n  demo_seed: " << r.demo_seed
+    << "\n  samples_per_insert: "
     << d(r.samples_per_insert) << "\n  tolerance: " << d(r.tolerance)
     << "\n  min_size_to_sample: " << r.min_size_to_sample << "\n";
   const LearnerConfig& l = c.learner;

@@ -30,6 +30,7 @@ replay:
   pending_limit: 4096            # transitions queued for the rate limiter before actors pause
   demo_episodes: 8000            # count, expert demonstrations in B_d at a fresh start (1000 per object count 2-9)
   demo_file: "runs/demos/b_d.replay"  # path, B_d made beforehand (tools/record_demos; run_local.sh makes it when it does not match); "" = none
+  demo_seed: 0                   # the expert recorder's seed; 0 = the world seed's own (seed ^ 0xD3D0); fixed: seeds share one B_d
   samples_per_insert: 192        # train samples per inserted transition (Reverb's ratio): 2 updates of 128 with 25% demos
   tolerance: 4096                # samples, how far sampling may lead or lag the ratio
   min_size_to_sample: 1000       # transitions in B_t before the first batch

@@ -36,6 +36,7 @@ ClusterConfig perturbed() {
   c.replay.service.pending_limit = 100;
   c.replay.demo_episodes = 0;  // algorithm1 off forces 0
   c.replay.demo_file = "";
+  c.replay.demo_seed = 4242;
   c.replay.samples_per_insert = 64.5;
   c.replay.tolerance = 999;
   c.replay.min_size_to_sample = 77;
@@ -68,6 +69,7 @@ TEST(ClusterConfigTest, DumpParsesBackToEveryField) {
   EXPECT_EQ(b.replay.service.pending_limit, a.replay.service.pending_limit);
   EXPECT_EQ(b.replay.demo_episodes, a.replay.demo_episodes);
   EXPECT_EQ(b.replay.demo_file, a.replay.demo_file);
+  EXPECT_EQ(b.replay.demo_seed, a.replay.demo_seed);
   EXPECT_EQ(b.replay.samples_per_insert, a.replay.samples_per_insert);
   EXPECT_EQ(b.replay.tolerance, a.replay.tolerance);
   EXPECT_EQ(b.replay.min_size_to_sample, a.replay.min_size_to_sample);
@@ -112,6 +114,18 @@ TEST(ClusterConfigTest, ErrorsNameFileLineAndKey) {
   EXPECT_NE(greedy.find("greedy_every"), std::string::npos) << greedy;
   const std::string discovery = error_of("transport: {discovery: broadcast}\n");
   EXPECT_NE(discovery.find("transport.discovery"), std::string::npos) << discovery;
+}
+
+// B_d's recorder seed: the world seed's own unless replay.demo_seed fixes it
+// (then runs of several world seeds share one demonstration file).
+TEST(ClusterConfigTest, DemoSeedFixesTheRecorderSeedAcrossWorldSeeds) {
+  ClusterSettings s;
+  s.app.seed = 5;
+  EXPECT_EQ(demonstration_file_info(s).seed, 5u ^ 0xD3D0u);
+  s.cluster.replay.demo_seed = 77;
+  EXPECT_EQ(demonstration_file_info(s).seed, 77u);
+  s.app.seed = 6;
+  EXPECT_EQ(demonstration_file_info(s).seed, 77u);
 }
 
 TEST(ClusterConfigTest, TheReplayTakesTheClusterRateLimiter) {

@@ -26,6 +26,10 @@ struct ReplayProcessConfig {
   // start it is loaded when it matches this run, else the replay records the
   // demonstrations itself and writes the file when done. "" = no file.
   std::string demo_file = "runs/demos/b_d.replay";
+  // The expert recorder's seed; 0 = app.seed ^ 0xD3D0 (each world seed its
+  // own B_d). A fixed one lets runs of several seeds share one B_d file
+  // (deploy/reproduce.sh: the seeds then vary the learner and the actors).
+  uint64_t demo_seed = 0;
   double samples_per_insert = 192;       // train samples per inserted transition (rate limiter)
   double tolerance = 4096;               // samples, the limiter's slack
   int64_t min_size_to_sample = 1000;     // transitions in B_t before the first batch
