@@ -3,10 +3,13 @@
 # UndefinedBehaviorSanitizer): the YAML configs, scene and suite files, the
 # bridge's robot config and object catalogue, the weights
 # topic's decoder, one network's weights (the checkpoints' agent/*.bin), the
-# replay snapshot reader. Builds fuzz/ in build-fuzz/ (clang, FLATSLIDE_FUZZ),
-# writes the binary seeds with make_fuzz_seeds, then runs each harness for
-# SECONDS (default 60) or, with --runs N, for N inputs. Crash inputs land in
-# build-fuzz/artifacts/<harness>/. The last line is JSON:
+# replay snapshot reader, every DDS message as a reader receives it (CDR,
+# conversion, validate), the checkpoints' text files (curriculum state,
+# learner.txt, trainer.txt). Builds fuzz/ in build-fuzz/ (clang,
+# FLATSLIDE_FUZZ), writes the binary seeds with make_fuzz_seeds (the text
+# seeds of fuzz/corpus/<harness>/ are read beside them), then runs each
+# harness for SECONDS (default 60) or, with --runs N, for N inputs. Crash
+# inputs land in build-fuzz/artifacts/<harness>/. The last line is JSON:
 #   {"<harness>": {"execs": N, "crashes": N}, ...}
 # and the exit status is 1 when any harness crashed (deploy/test.sh runs it
 # for a bounded number of inputs after the suite).
@@ -21,13 +24,13 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) [[ "$1" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: unknown argument '$1' (see --help)" >&2; exit 2; }
        seconds=$1; shift ;;
   esac
 done
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ is missing (deploy/setup.sh installs it)" >&2; exit 1; }
-harnesses=(config weights_packet network_weights replay_snapshot)
+harnesses=(config weights_packet network_weights replay_snapshot idl_messages checkpoint_text)
 [ -n "$only" ] && harnesses=("$only")
 
 # -O1 -g: the sanitizers' reports name lines; FLATSLIDE_NATIVE off: the
@@ -50,9 +53,11 @@ for h in "${harnesses[@]}"; do
   limit=(-max_total_time="$seconds")
   [ -n "$runs" ] && limit=(-runs="$runs" -seed=1)  # bounded runs are repeatable (CI)
   log=$build/$h.log
+  seeds=()  # the committed seeds: read, never written (new inputs go to $corpus/$h)
+  [ -d "$root/fuzz/corpus/$h" ] && seeds=("$root/fuzz/corpus/$h")
   set +e
   ASAN_OPTIONS=detect_leaks=1 "$build/fuzz/${h}_fuzz" "${limit[@]}" -print_final_stats=1 \
-    -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$build/artifacts/$h/" "$corpus/$h" >"$log" 2>&1
+    -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$build/artifacts/$h/" "$corpus/$h" "${seeds[@]}" >"$log" 2>&1
   status=$?
   set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -n 1)

@@ -102,6 +102,29 @@ TEST_F(Reject, UnknownEnumFailsConversion) {
   expect_dropped(*raw, reader, bad, good, "conversion failed: status 9");
 }
 
+// A type support whose first sample leaves with a bad encapsulation byte
+// (fastcdr throws on it): what a buggy or hostile participant can send.
+struct FirstSampleUndecodable : msg::WeightsPacketPubSubType {
+  bool corrupted = false;
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    if (!msg::WeightsPacketPubSubType::serialize(data, payload)) return false;
+    if (!corrupted) payload->data[0] = 0x08;
+    corrupted = true;
+    return true;
+  }
+};
+
+// Before GuardedSupport (topics.h) this sample's exception ended the
+// receiving process; now it is dropped and counted like any invalid one.
+TEST_F(Reject, UndecodablePayloadIsDroppedNotFatal) {
+  auto raw = raw_writer<FirstSampleUndecodable>("weights");
+  auto reader = node_.weights_reader();
+  const protocol::WeightsPacket good = random_weights(rng_, 1000, 4);
+  msg::WeightsPacket bad;
+  to_idl(good, bad);
+  expect_dropped(*raw, reader, bad, good, "undecodable");
+}
+
 TEST_F(Reject, WriterRefusesInvalidMessages) {
   auto w = node_.weights_writer();
   protocol::WeightsPacket m = random_weights(rng_, 100, 1);

@@ -81,6 +81,7 @@ ReaderCore::ReaderCore(std::shared_ptr<Participant> participant, const std::stri
     refuse("reader of " + topic, profile, *participant_);
   }
   type_ = reader_->type().get();
+  failures_ = dynamic_cast<const DecodeFailures*>(type_);
   scratch_ = type_->createData();
 }
 

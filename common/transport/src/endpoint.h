@@ -7,12 +7,41 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "participant.h"
 
 namespace flatslide::transport::detail {
+
+// What a type support could not decode (topics.h's GuardedSupport): the
+// count since it was made and the last reason. Thread-safe.
+class DecodeFailures {
+ public:
+  virtual ~DecodeFailures() = default;
+  uint64_t count() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return count_;
+  }
+  std::string last() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return last_;
+  }
+
+ protected:
+  void add(std::string why) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++count_;
+    last_ = std::move(why);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  uint64_t count_ = 0;
+  std::string last_;
+};
 
 class WriterCore {
  public:
@@ -57,6 +86,10 @@ class ReaderCore {
   const std::string& topic() const { return topic_name_; }
   // The writer GUID of the last sample taken (names a bad message's sender).
   const std::string& sender() const { return sender_; }
+  // Samples of this topic's type the participant could not decode (dropped
+  // by Fast DDS before take), and the last one's reason.
+  uint64_t undecodable() const { return failures_ ? failures_->count() : 0; }
+  std::string last_undecodable() const { return failures_ ? failures_->last() : ""; }
 
  private:
   std::shared_ptr<Participant> participant_;
@@ -66,6 +99,7 @@ class ReaderCore {
   void* scratch_ = nullptr;
   std::string topic_name_;
   std::string sender_;
+  const DecodeFailures* failures_ = nullptr;
 };
 
 }  // namespace flatslide::transport::detail

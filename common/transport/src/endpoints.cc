@@ -61,15 +61,29 @@ Reader<T>::Reader(Reader&&) noexcept = default;
 template <class T>
 Reader<T>& Reader<T>::operator=(Reader&&) noexcept = default;
 template <class T>
-Reader<T>::Reader(std::unique_ptr<detail::ReaderCore> core) : core_(std::move(core)) {}
+Reader<T>::Reader(std::unique_ptr<detail::ReaderCore> core)
+    : core_(std::move(core)), undecodable_seen_(core_ ? core_->undecodable() : 0) {}
+
+template <class T>
+void Reader<T>::count_undecodable() {
+  const uint64_t n = core_->undecodable();
+  if (n <= undecodable_seen_) return;
+  rejected_ += n - undecodable_seen_;
+  rejection_ = core_->topic() + ": dropped " + std::to_string(n - undecodable_seen_) +
+               " undecodable sample(s), the last: " + core_->last_undecodable();
+  undecodable_seen_ = n;
+}
 
 template <class T>
 bool Reader<T>::take(T& out) {
   if (!core_) return false;
   const auto& sample = *static_cast<const typename detail::Idl<T>::type*>(core_->scratch());
   while (core_->take()) {
+    count_undecodable();
     std::string e;
-    if (sample.protocol_version() != protocol::kProtocolVersion) {
+    if (sample.protocol_version() == detail::kUndecodable) {
+      e = "undecodable payload (CDR)";
+    } else if (sample.protocol_version() != protocol::kProtocolVersion) {
       e = "protocol_version " + std::to_string(sample.protocol_version()) + " (expected " +
           std::to_string(protocol::kProtocolVersion) + ")";
     } else if (e = from_idl(sample, out); !e.empty()) {
@@ -82,6 +96,7 @@ bool Reader<T>::take(T& out) {
     ++rejected_;
     rejection_ = core_->topic() + ": dropped a sample from writer " + core_->sender() + ": " + e;
   }
+  count_undecodable();
   return false;
 }
 

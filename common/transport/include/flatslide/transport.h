@@ -88,7 +88,7 @@ class Reader {
 
   // Non-blocking: the next valid message into `out`, true; false when none
   // is waiting. Invalid samples (wrong protocol_version, failed conversion
-  // or validate()) are skipped and counted.
+  // or validate(), a payload that does not decode) are skipped and counted.
   bool take(T& out);
   // Blocks until a sample is waiting or `timeout` passes; true when one is.
   bool wait(std::chrono::milliseconds timeout);
@@ -101,8 +101,10 @@ class Reader {
  private:
   friend class Node;
   explicit Reader(std::unique_ptr<detail::ReaderCore> core);
+  void count_undecodable();  // samples Fast DDS dropped undecoded, into rejected_
   std::unique_ptr<detail::ReaderCore> core_;
   uint64_t rejected_ = 0;
+  uint64_t undecodable_seen_ = 0;
   std::string rejection_;
 };
 
