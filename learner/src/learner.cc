@@ -176,6 +176,9 @@ void LearnerCore::load(const std::filesystem::path& dir_in) {
   read("weights_version", c.weights_version);
   read("curriculum_version", c.curriculum_version);
   read("rejected_batches", c.rejected_batches);
+  if (c.updates < 0 || c.episodes < 0 || c.env_steps < 0 || c.rejected_batches < 0) {
+    fail("a negative counter");
+  }
   std::mt19937_64 update_rng;
   read("update_rng", update_rng);
   std::optional<CurriculumState> curriculum;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <cmath>
 #include <map>
 
@@ -164,6 +166,12 @@ TEST(CurriculumTest, InconsistentStateIsRefused) {
   CurriculumState s = c.state();
   s.mu = 12;
   EXPECT_THROW(c.restore(s), std::invalid_argument);
+  for (auto [epsilon, delta] : {std::pair{-0.1, 0.1}, {1.5, 0.1}, {0.1, -1.0}, {0.1, 2.5}}) {
+    CurriculumState t = c.state();
+    t.epsilon = epsilon;
+    t.delta = delta;
+    EXPECT_THROW(c.restore(t), std::invalid_argument) << epsilon << " " << delta;
+  }
   CurriculumConfig bad;
   bad.beta_low = 0.9;
   EXPECT_THROW(CurriculumController(bad, 1), std::invalid_argument);

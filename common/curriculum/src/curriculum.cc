@@ -109,7 +109,8 @@ CurriculumState CurriculumController::state() const {
 void CurriculumController::restore(const CurriculumState& s) {
   if (s.mu < config_.min_objects || s.mu > config_.max_objects || s.paper_targets < 1 ||
       s.window_objects.size() != s.window_successes.size() || s.episodes < 0 ||
-      !(s.zeta >= 0 && s.zeta <= 1)) {
+      !(s.zeta >= 0 && s.zeta <= 1) || !(s.epsilon >= 0 && s.epsilon <= 1) ||
+      !(s.delta >= 0 && s.delta <= 2)) {
     throw std::invalid_argument("curriculum state does not fit the config (mu " +
                                 std::to_string(s.mu) + ")");
   }
