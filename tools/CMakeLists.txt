@@ -69,6 +69,12 @@ if(TARGET flatslide_cluster)
   flatslide_help_test(record_demos)
   flatslide_bad_flag_test(record_demos --threads 0)
 endif()
+# check_config: a run's three config files read as the processes read them.
+if(TARGET flatslide_cluster)
+  add_executable(check_config check_config.cc)
+  target_link_libraries(check_config PRIVATE flatslide_cli flatslide_cluster flatslide_warnings)
+  flatslide_help_test(check_config)
+endif()
 # fall_anatomy: how a trained agent's episodes end, and where its target slides aimed.
 if(TARGET flatslide_algo)
   add_executable(fall_anatomy fall_anatomy.cc)

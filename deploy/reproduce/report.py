@@ -1,0 +1,120 @@
+"""results/*.md tables and results/fig4.png from results/runs/*.json."""
+import glob
+import json
+import os
+import statistics
+
+import paper_figures
+from plan import BASELINES, METHOD_NAMES
+
+NOT_RUN = "-"
+
+
+def load_results(results):
+    out = {}
+    for path in sorted(glob.glob(os.path.join(results, "runs", "*.json"))):
+        with open(path) as f:
+            r = json.load(f)
+        out[r["id"]] = r
+    return out
+
+
+def spread(values):
+    """'mean ±half-range' over seeds, the seed count when more than one."""
+    if not values:
+        return NOT_RUN
+    mean = statistics.fmean(values)
+    if len(values) == 1:
+        return f"{mean:.1f}"
+    return f"{mean:.1f} ±{(max(values) - min(values)) / 2:.1f} (n={len(values)})"
+
+
+def matching(results, **want):
+    return [r for r in results.values() if all(r[k] == v for k, v in want.items())]
+
+
+def cell(runs, key):
+    return spread([r["eval"][key] for r in runs if key in r["eval"]])
+
+
+def header(results, planned, title):
+    done = [r for r in planned if r.id in results]
+    commits = sorted({results[r.id]["commit"][:10] for r in done})
+    budgets = sorted({results[r.id]["budget_min"] for r in done})
+    return [f"# {title}", "",
+            f"Runs done: {len(done)} of {len(planned)} planned "
+            f"(`deploy/reproduce.sh` continues the rest). Budget per training run: "
+            f"{', '.join(f'{b:g}' for b in budgets) or NOT_RUN} minutes of "
+            "`deploy/run_local.sh --actors 2` on one 2-core machine; every figure over 100 "
+            "episodes per suite unless a run says otherwise; mean ±half the range across "
+            f"seeds. Commits: {', '.join(commits) or NOT_RUN}.", ""]
+
+
+def table1_rows(results, metric):
+    rows = []
+    labels = [("ours", "paper", "Ours (paper profile)"), ("ours", "ours", "Ours (our defaults)")]
+    labels += [(m, "paper", METHOD_NAMES[m]) for m in BASELINES]
+    for method, profile, label in labels:
+        cells = []
+        for suite in paper_figures.SUITES:
+            runs = matching(results, method=method, profile=profile, objects=int(suite[1:]),
+                            alg1=method == "ours", extra=True)
+            ours = cell(runs, f"{metric}_{suite}")
+            paper = (paper_figures.table1(method, suite, "success" if metric == "success"
+                                          else "actions")
+                     if metric != "actions_success" else None)
+            cells.append(ours + (f" [{paper:g}]" if paper is not None else ""))
+        rows.append(f"| {label} | " + " | ".join(cells) + " |")
+    return rows
+
+
+def table1(results, planned):
+    lines = header(results, planned, "Table 1: every method, six suites")
+    lines += ["Each method trained at N objects (N/3 targets) and tested on rN and cN "
+              "(ours with Algorithm 1 up to N; the baselines at N throughout, in the paper "
+              "profile). Cells: ours [the paper's].", ""]
+    head = "| method | " + " | ".join(paper_figures.SUITES) + " |"
+    rule = "|---" * (len(paper_figures.SUITES) + 1) + "|"
+    for metric, title in (("success", "Success %"), ("actions", "Mean actions, all episodes"),
+                          ("actions_success", "Mean actions, successful episodes (the paper "
+                           "does not say which it counts)")):
+        lines += [f"## {title}", "", head, rule] + table1_rows(results, metric) + [""]
+    return "\n".join(lines)
+
+
+def table2(results, planned):
+    lines = header(results, planned, "Table 2: Algorithm 1 and the extra reward, nine objects")
+    lines += ["Ours at nine objects (three targets). Cells: ours [the paper's].", "",
+              "| profile | Algorithm 1 | extra reward | success r9 | success c9 | actions r9 "
+              "| actions c9 |", "|---|---|---|---|---|---|---|"]
+    for profile in ("paper", "ours"):
+        for alg1 in (False, True):
+            for extra in (False, True):
+                runs = matching(results, method="ours", profile=profile, objects=9, alg1=alg1,
+                                extra=extra)
+                paper = paper_figures.TABLE2[(alg1, extra)]
+                keys = ("success_r9", "success_c9", "actions_r9", "actions_c9")
+                cells = [f"{cell(runs, k)} [{p:g}]" for k, p in zip(keys, paper)]
+                lines.append(f"| {profile} | {'w/' if alg1 else 'w/o'} | {'w/' if extra else 'w/o'}"
+                             f" | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write(results_dir, planned, tables):
+    results = load_results(results_dir)
+    written = []
+    if "table1" in tables:
+        written.append(write_text(results_dir, "table1.md", table1(results, planned) + "\n"))
+    if "table2" in tables:
+        written.append(write_text(results_dir, "table2.md", table2(results, planned)))
+    if "fig4" in tables:
+        import figure  # matplotlib only where a figure is drawn
+        written.append(figure.fig4(results, os.path.join(results_dir, "fig4.png")))
+    return written
+
+
+def write_text(results_dir, name, text):
+    path = os.path.join(results_dir, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path

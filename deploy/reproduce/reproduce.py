@@ -1,0 +1,135 @@
+"""deploy/reproduce.sh: the paper's Tables 1, 2 and Figure 4, by one command.
+
+Trains every run the asked tables need (plan.py), one at a time with
+deploy/run_local.sh, scores each on its suites with tools/evaluate, keeps
+each finished run's figures in results/runs/<id>.json (committed: a later
+session never trains it again), and writes results/table1.md,
+results/table2.md and results/fig4.png from whatever runs are done.
+Rerunning the command continues where it stopped (a run in progress
+resumes from its checkpoint for the rest of its budget).
+"""
+import argparse
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plan import TABLES, plan  # noqa: E402
+import report  # noqa: E402
+from runner import Runner  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EVAL_MIN = 6  # minutes to score one run (two suites of 100 episodes, two processes)
+
+
+def parse(argv):
+    p = argparse.ArgumentParser(prog="deploy/reproduce.sh", description=__doc__.split("\n\n")[0])
+    p.add_argument("what", nargs="+", choices=TABLES + ("all", "report", "list"),
+                   help="tables to reproduce; report: only redraw from results/runs; "
+                        "list: the planned runs and which are done")
+    p.add_argument("--budget", type=float, default=30, help="minutes of training per run (30)")
+    p.add_argument("--seeds", type=int, default=2, help="seeds at nine objects (2)")
+    p.add_argument("--seeds-small", type=int, default=1, help="seeds at three and six objects (1)")
+    p.add_argument("--episodes", type=int, default=100, help="episodes per suite when scoring")
+    p.add_argument("--actors", type=int, default=2, help="actor processes per run (2)")
+    p.add_argument("--max-runs", type=int, default=0, help="stop after training this many (0: all)")
+    p.add_argument("--only", default="", help="train only the planned run of this id (see list)")
+    p.add_argument("--domain", type=int, default=0,
+                   help="DDS domain of the runs (0; another run on this network needs another)")
+    p.add_argument("--results", default=os.path.join(ROOT, "results"))
+    p.add_argument("--work", default=os.path.join(ROOT, "runs", "reproduce"))
+    a = p.parse_args(argv)
+    if a.budget <= 0 or a.seeds < 1 or a.seeds_small < 1 or a.episodes < 1:
+        p.error("--budget, --seeds, --seeds-small and --episodes must be positive")
+    return a
+
+
+def tables_of(what):
+    if "all" in what or "report" in what or "list" in what:
+        return TABLES
+    return tuple(t for t in TABLES if t in what)
+
+
+def check_cores(actors):
+    """One run fills the machine (its actors, one thread each, beside the
+    learner, which the replay's rate limit paces to them), so runs go one
+    at a time and a run's actors may not outnumber the cores."""
+    cores = os.cpu_count() or 1
+    if actors > cores:
+        sys.exit(f"reproduce.sh: --actors {actors} needs {actors} cores (one thread each) and "
+                 f"this machine has {cores}; runs go one at a time, so at most {cores} actors")
+    return cores
+
+
+def commit():
+    try:
+        return subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True,
+                              text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+class Progress:
+    """One line on stderr: which run, how far, the estimated time left."""
+
+    def __init__(self, runs, pending, budget_min):
+        self.runs, self.pending, self.budget_min = runs, pending, budget_min
+        self.index = 0
+
+    def __call__(self, run, phase, done_s, total_s):
+        left_runs = max(0, len(self.pending) - self.index - 1)
+        this_left = max(0.0, (total_s - done_s) / 60) + EVAL_MIN
+        eta_h = (this_left + left_runs * (self.budget_min + EVAL_MIN)) / 60
+        far = f" {done_s / 60:.1f}/{total_s / 60:.0f} min" if total_s else ""
+        sys.stderr.write(f"\rreproduce: run {self.index + 1}/{len(self.pending)} "
+                         f"({len(self.runs)} planned) {run.id}: {phase}{far}; "
+                         f"left about {eta_h:.1f} h\x1b[K")
+        sys.stderr.flush()
+
+
+def list_runs(runs, runner):
+    for r in runs:
+        print(f"{'done   ' if runner.done(r) else 'pending'} {r.id}")
+    done = sum(runner.done(r) for r in runs)
+    print(f"{done} of {len(runs)} runs done")
+
+
+def main(argv):
+    a = parse(argv)
+    tables = tables_of(a.what)
+    runs = plan(tables, a.seeds, a.seeds_small)
+    runner = Runner(ROOT, a.work, a.results, int(a.budget * 60), a.actors, a.episodes, None,
+                    a.domain)
+    if "list" in a.what:
+        return list_runs(runs, runner)
+    if "report" not in a.what:
+        check_cores(a.actors)
+        pending = [r for r in runs if not runner.done(r) and a.only in ("", r.id)]
+        if a.only and not any(r.id == a.only for r in runs):
+            sys.exit(f"reproduce.sh: no planned run '{a.only}' (deploy/reproduce.sh list)")
+        if a.max_runs:
+            pending = pending[:a.max_runs]
+        progress = Progress(runs, pending, a.budget)
+        runner.progress = progress
+        head = commit()
+        for i, run in enumerate(pending):
+            progress.index = i
+            began = time.time()
+            runner.run(run, head)
+            sys.stderr.write(f"\nreproduce: {run.id} done in {(time.time() - began) / 60:.1f} min"
+                             f" -> {runner.result_path(run)}\n")
+            report.write(a.results, runs, tables)
+    for path in report.write(a.results, runs, tables):
+        print(path)
+
+
+if __name__ == "__main__":
+    try:
+        main(sys.argv[1:])
+    except KeyboardInterrupt:
+        sys.stderr.write("\nreproduce: stopped; the same command continues\n")
+        sys.exit(130)
+    except RuntimeError as e:
+        sys.stderr.write(f"\nreproduce: {e}\n")
+        sys.exit(1)

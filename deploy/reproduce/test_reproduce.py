@@ -1,0 +1,142 @@
+"""deploy/reproduce.sh's logic without training: the plan, the generated
+configs (read back by build/tools/check_config, as the processes read
+them), the curves, the tables and the figure from hand-made results.
+Run: python3 deploy/reproduce/test_reproduce.py BUILD_DIR (ctest does)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import configs  # noqa: E402
+import curves  # noqa: E402
+import report  # noqa: E402
+from plan import Run, plan  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.path.join(ROOT, "build")
+
+
+class PlanTest(unittest.TestCase):
+    def test_every_table_once_in_profile_then_count_order(self):
+        runs = plan(("table1", "table2", "fig4"), seeds=2, seeds_small=1)
+        ids = [r.id for r in runs]
+        self.assertEqual(len(ids), len(set(ids)))
+        # Table 1: 6 methods x (1 + 1 + 2 seeds) = 24; Table 2: 2 profiles x 2
+        # seeds x 4 cells = 16, of which the 4 with both on are Table 1's.
+        self.assertEqual(len(runs), 24 + 16 - 4)
+        self.assertIn(Run("ours", "paper", 9, 2, True, True), runs)
+        self.assertNotIn(Run("pdqn", "ours", 9, 1, False, True), runs)  # baselines: paper profile
+        profiles = [r.profile for r in runs]
+        self.assertEqual(profiles, sorted(profiles, key=("paper", "ours").index))
+
+    def test_figure_alone_needs_the_six_object_runs(self):
+        runs = plan(("fig4",), seeds=2, seeds_small=1)
+        self.assertEqual({r.objects for r in runs}, {6})
+        self.assertEqual(len(runs), 6)
+
+
+class ConfigTest(unittest.TestCase):
+    def check(self, run, expected):
+        with tempfile.TemporaryDirectory() as d:
+            paths = configs.write_configs(ROOT, run, os.path.join(d, run.id), os.path.join(d, "demos"))
+            out = subprocess.run([os.path.join(BUILD, "tools", "check_config"),
+                                  "--config", paths["default.yaml"],
+                                  "--train-config", paths["train.yaml"],
+                                  "--cluster-config", paths["cluster.yaml"]],
+                                 capture_output=True, text=True)
+        self.assertEqual(out.returncode, 0, out.stderr)
+        for line in expected:
+            self.assertIn(line, out.stdout)
+
+    def test_a_baseline_in_the_paper_profile(self):
+        self.check(Run("pdqn", "paper", 6, 3, False, True),
+                   ["seed: 3", "keep_on_table: false", "extra_reading: toward_t1",
+                    "fall_penalty: 0", "algorithm: pdqn", "lookahead: 0", "algorithm1: false",
+                    "  objects: 6", "  targets: 2", 'suites: ["r6", "c6"]',
+                    f"demo_seed: {configs.DEMO_SEED}"])
+
+    def test_ours_in_our_defaults_without_the_extra_reward(self):
+        self.check(Run("ours", "ours", 3, 1, True, False),
+                   ["keep_on_table: true", "extra: false", "fall_penalty: 15",
+                    "algorithm: ours", "lookahead: 3", "max_objects: 3", "algorithm1: true",
+                    "ours_n3.replay"])
+
+
+def jsonl(path, rows):
+    with open(path, "w") as f:
+        for r in rows:
+            f.write(json.dumps(r) + "\n")
+        f.write('{"type": "upd')  # a line cut by a kill
+
+
+class CurveTest(unittest.TestCase):
+    def test_points_at_each_evaluation_with_stops_left_out(self):
+        with tempfile.TemporaryDirectory() as d:
+            jsonl(os.path.join(d, "metrics.jsonl"), [
+                {"type": "update", "updates": 0, "env_steps": 0, "time": 1000},
+                {"type": "update", "updates": 100, "env_steps": 50, "time": 1060},
+                {"type": "update", "updates": 200, "env_steps": 100, "time": 5000},  # resumed
+                {"type": "update", "updates": 300, "env_steps": 150, "time": 5060}])
+            jsonl(os.path.join(d, "evals.jsonl"), [
+                {"type": "eval", "weights_version": 1, "updates": 50, "suite": "r6",
+                 "success_rate": 0.25},
+                {"type": "eval", "weights_version": 1, "updates": 50, "suite": "c6",
+                 "success_rate": 0.5},
+                {"type": "eval", "weights_version": 2, "updates": 300, "suite": "r6",
+                 "success_rate": 1.0},
+                {"type": "eval", "weights_version": 2, "updates": 300, "suite": "r9",
+                 "success_rate": 0.0}])
+            c = curves.curve(d, ("r6", "c6"))
+            counts = curves.final_counts(os.path.join(d, "metrics.jsonl"))
+        self.assertEqual(len(c), 2)
+        self.assertEqual(c[0], {"updates": 50, "success_r6": 25.0, "success_c6": 50.0,
+                                "env_steps": 25, "minutes": 0.5})
+        self.assertEqual(c[1]["minutes"], 2.0)  # the 3940 s stop is not training
+        self.assertNotIn("success_r9", c[1])
+        self.assertEqual(counts["env_steps"], 150)
+
+
+def result(run, success, actions, curve=()):
+    return {"id": run.id, "method": run.method, "profile": run.profile, "objects": run.objects,
+            "seed": run.seed, "alg1": run.alg1, "extra": run.extra, "budget_min": 30,
+            "commit": "abcdef0123456", "curve": list(curve),
+            "eval": {f"success_r{run.objects}": success, f"actions_r{run.objects}": actions,
+                     f"success_c{run.objects}": success - 10,
+                     f"actions_c{run.objects}": actions + 1,
+                     f"actions_success_r{run.objects}": actions - 1}}
+
+
+class ReportTest(unittest.TestCase):
+    def test_tables_and_figure_from_finished_runs(self):
+        planned = plan(("table1", "table2", "fig4"))
+        curve = [{"updates": u, "env_steps": 10 * u, "minutes": u / 50, "success_r6": u / 10}
+                 for u in range(0, 1001, 100)]
+        done = [result(Run("ours", "paper", 9, 1, True, True), 80, 7.0),
+                result(Run("ours", "paper", 9, 2, True, True), 90, 6.0),
+                result(Run("pdqn", "paper", 6, 1, False, True), 40, 9.0, curve),
+                result(Run("ours", "ours", 6, 1, True, True), 95, 4.0, curve)]
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "runs"))
+            for r in done:
+                with open(os.path.join(d, "runs", r["id"] + ".json"), "w") as f:
+                    json.dump(r, f)
+            paths = report.write(d, planned, ("table1", "table2", "fig4"))
+            t1 = open(os.path.join(d, "table1.md")).read()
+            t2 = open(os.path.join(d, "table2.md")).read()
+            png = os.path.getsize(os.path.join(d, "fig4.png"))
+        self.assertEqual(len(paths), 3)
+        self.assertIn(f"Runs done: 4 of {len(planned)} planned", t1)
+        self.assertIn("| Ours (paper profile) | - [98.8] | - [91.2] | 85.0 ±5.0 (n=2) [80.4] |", t1)
+        self.assertIn("| P-DQN | - [91.2] | 40.0 [46.8] |", t1)
+        self.assertIn("| paper | w/ | w/ | 85.0 ±5.0 (n=2) [80.4] | 75.0 ±5.0 (n=2) [77.8] | "
+                      "6.5 ±0.5 (n=2) [6.8] | 7.5 ±0.5 (n=2) [7.3] |", t2)
+        self.assertGreater(png, 10000)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
+        BUILD = sys.argv.pop(1)
+    unittest.main()

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# deploy/reproduce.sh end to end on one short run (label "long", about 3
+# minutes): a baseline (no demonstrations to record) trained for one
+# minute by run_local.sh, scored on 5 episodes per suite; its result file
+# and the tables name it; a second call trains nothing again.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+id=pdqn_paper_n3_noalg1_er_s1
+# A domain of its own: a training run beside it keeps domain 0.
+args=(table1 --only "$id" --budget 1 --episodes 5 --results "$tmp/results" --work "$tmp/work"
+      --domain $((100 + $$ % 100)))
+FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args[@]}" 2>"$tmp/err"
+test -s "$tmp/results/runs/$id.json" || { cat "$tmp/err"; echo "no result file" >&2; exit 1; }
+/usr/bin/python3 - "$tmp/results/runs/$id.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["method"] == "pdqn" and r["objects"] == 3, r
+assert 0 <= r["eval"]["success_r3"] <= 100 and "actions_c3" in r["eval"], r["eval"]
+assert r["env_steps"] > 0 and r["updates"] > 0, r
+PY
+grep -q "Runs done: 1 of" "$tmp/results/table1.md"
+began=$(date +%s)
+FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args[@]}" 2>>"$tmp/err"
+[ $(( $(date +%s) - began )) -lt 30 ] || { echo "the finished run was trained again" >&2; exit 1; }
+echo "reproduce_smoke_test: ok"
