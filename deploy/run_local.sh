@@ -16,18 +16,22 @@
 # run changes nothing in it. With --resume, a file given replaces its copy.
 # --bridge sim also runs the robot bridge in the simulated lab on the live
 # weights (suites r3, r6, r9 over and over; RUN_DIR/bridge/steps.jsonl).
+# --roles runs only some of the processes (one machine's part of a lab run:
+# deploy/run_host.sh sets it, and --first-actor, from a lab file).
 #
 #   deploy/run_local.sh --actors 2 [--resume] [--run-dir DIR] [--domain N]
 #                       [--duration SECONDS] [--no-evaluator] [--no-build] [--demos-first]
 #                       [--config F] [--train-config F] [--cluster-config F] [--bridge sim]
+#                       [--roles replay,learner,actors,evaluator,bridge] [--first-actor K]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
 
 actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 demos_first=0 bridge=""
+roles=replay,learner,actors,evaluator first_actor=0
 declare -A given=()
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --actors) actors=$2; shift 2 ;;
@@ -42,11 +46,23 @@ while [ $# -gt 0 ]; do
     --train-config) given[train]=$2; shift 2 ;;
     --cluster-config) given[cluster]=$2; shift 2 ;;
     --bridge) bridge=$2; shift 2 ;;
+    --roles) roles=$2; shift 2 ;;
+    --first-actor) first_actor=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$actors" in ''|*[!0-9]*) echo "run_local.sh: --actors needs a number" >&2; exit 2 ;; esac
+case "$first_actor" in ''|*[!0-9]*) echo "run_local.sh: --first-actor needs a number" >&2; exit 2 ;; esac
+has_role() { [[ ",$roles," == *",$1,"* ]]; }
+for r in ${roles//,/ }; do
+  case "$r" in replay|learner|actors|evaluator|bridge) ;;
+    *) echo "run_local.sh: --roles: '$r' is none of replay, learner, actors, evaluator, bridge" >&2; exit 2 ;;
+  esac
+done
+has_role evaluator || evaluator=0
+has_role bridge && bridge=sim
+has_role actors || actors=0
 case "$bridge" in ''|sim) ;; *) echo "run_local.sh: --bridge takes 'sim' (the real robot: build/robot_bridge/robot_bridge --live 1)" >&2; exit 2 ;; esac
 [ "$build" = 1 ] && "$here/setup.sh" >/dev/null
 cd "$root"
@@ -80,7 +96,7 @@ export OMP_NUM_THREADS=1
 # --demos-first: the demonstration file made beforehand on both cores
 # (nothing to do when it already matches the settings). Off by default: the
 # learner's first update waited the 15-20 minutes the recording takes.
-if [ -z "$resume" ] && [ "$demos_first" = 1 ]; then
+if [ -z "$resume" ] && [ "$demos_first" = 1 ] && has_role replay; then
   "$build_dir/tools/record_demos" "${cfg[@]}" --if-missing
 fi
 
@@ -92,14 +108,16 @@ start() {  # start NAME COMMAND...
   "$@" "${common[@]}" >>"$run_dir/logs/$name.log" 2>&1 &
   pid[$name]=$!
 }
-start replay "$build_dir/replay/replay" $resume
-start learner "$build_dir/learner/learner" $resume
-for ((i = 0; i < actors; i++)); do start "actor$i" "$build_dir/actor/actor" --id "$i"; done
+has_role replay && start replay "$build_dir/replay/replay" $resume
+has_role learner && start learner "$build_dir/learner/learner" $resume
+for ((i = first_actor; i < first_actor + actors; i++)); do
+  start "actor$i" "$build_dir/actor/actor" --id "$i"
+done
 [ "$evaluator" = 1 ] && start evaluator nice -n 10 "$build_dir/evaluator/evaluator"
 [ "$bridge" = sim ] && start bridge nice -n 10 "$build_dir/robot_bridge/robot_bridge" --sim 1 --live 1 --repeat 1 --pictures 0
 "$build_dir/tools/monitor" "${common[@]}" 2> >(tee -a "$run_dir/logs/monitor.log" >&2) &
 monitor=$!
-echo "run_local.sh: $actors actors, run dir $run_dir, logs in $run_dir/logs (Ctrl-C stops)" >&2
+echo "run_local.sh: ${!pid[*]}, run dir $run_dir, logs in $run_dir/logs (Ctrl-C stops)" >&2
 
 stopping=0
 stop_all() {

@@ -74,6 +74,10 @@ if(TARGET flatslide_cluster)
   add_executable(check_config check_config.cc)
   target_link_libraries(check_config PRIVATE flatslide_cli flatslide_cluster flatslide_warnings)
   flatslide_help_test(check_config)
+  # lab_host: one host's part of a lab file (deploy/run_host.sh).
+  add_executable(lab_host lab_host.cc)
+  target_link_libraries(lab_host PRIVATE flatslide_cli flatslide_cluster flatslide_warnings)
+  flatslide_help_test(lab_host)
 endif()
 # fall_anatomy: how a trained agent's episodes end, and where its target slides aimed.
 if(TARGET flatslide_algo)

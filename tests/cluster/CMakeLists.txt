@@ -24,7 +24,7 @@ if(TARGET actor AND TARGET monitor)
 endif()
 
 if(TARGET flatslide_cluster)
-  flatslide_test(cluster_config_test SOURCES cluster_config_test.cc LIBS flatslide_cluster)
+  flatslide_test(cluster_config_test SOURCES cluster_config_test.cc lab_config_test.cc LIBS flatslide_cluster)
 endif()
 
 # A short end-to-end run with real processes on one host: published equals
