@@ -16,6 +16,9 @@
 # run changes nothing in it. With --resume, a file given replaces its copy.
 # --bridge sim also runs the robot bridge in the simulated lab on the live
 # weights (suites r3, r6, r9 over and over; RUN_DIR/bridge/steps.jsonl).
+# --secure LEVEL (auth, access, encrypt) runs every process with DDS-Security
+# at that level, with the PKI of runs/security (deploy/security/make_pki.sh
+# makes it when missing): the run's cluster.yaml copy gets transport.security.
 # --roles runs only some of the processes (one machine's part of a lab run:
 # deploy/run_host.sh sets it, and --first-actor, from a lab file).
 #
@@ -23,15 +26,16 @@
 #                       [--duration SECONDS] [--no-evaluator] [--no-build] [--demos-first]
 #                       [--config F] [--train-config F] [--cluster-config F] [--bridge sim]
 #                       [--roles replay,learner,actors,evaluator,bridge] [--first-actor K]
+#                       [--secure auth|access|encrypt]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
 
 actors=2 resume="" run_dir="" domain="" duration=0 evaluator=1 build=1 demos_first=0 bridge=""
-roles=replay,learner,actors,evaluator first_actor=0
+roles=replay,learner,actors,evaluator first_actor=0 secure=""
 declare -A given=()
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --actors) actors=$2; shift 2 ;;
@@ -48,6 +52,7 @@ while [ $# -gt 0 ]; do
     --bridge) bridge=$2; shift 2 ;;
     --roles) roles=$2; shift 2 ;;
     --first-actor) first_actor=$2; shift 2 ;;
+    --secure) secure=$2; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -60,6 +65,9 @@ for r in ${roles//,/ }; do
     *) echo "run_local.sh: --roles: '$r' is none of replay, learner, actors, evaluator, bridge" >&2; exit 2 ;;
   esac
 done
+case "$secure" in ''|auth|access|encrypt) ;;
+  *) echo "run_local.sh: --secure takes auth, access or encrypt" >&2; exit 2 ;;
+esac
 has_role evaluator || evaluator=0
 has_role bridge && bridge=sim
 has_role actors || actors=0
@@ -86,6 +94,20 @@ for key in world train cluster; do
     cp "deploy/config/${default_file[$key]}" "$copy"
   fi
 done
+if [ -n "$secure" ]; then
+  pki=$root/runs/security
+  [ -f "$pki/ca_cert.pem" ] || "$here/security/make_pki.sh" "$pki" >&2
+  # The run's own copy of cluster.yaml gets the level (Debian's python3-yaml).
+  /usr/bin/python3 - "$snap/cluster.yaml" "$secure" "$pki" <<'PY'
+import sys, yaml
+path, level, pki = sys.argv[1:]
+doc = yaml.safe_load(open(path)) or {}
+transport = doc.get("transport") or {}
+transport.update(security=level, security_dir=pki)
+doc["transport"] = transport
+open(path, "w").write("# run_local.sh --secure\n" + yaml.safe_dump(doc, sort_keys=False))
+PY
+fi
 cfg=(--config "$snap/default.yaml" --train-config "$snap/train.yaml"
      --cluster-config "$snap/cluster.yaml")
 common=("${cfg[@]}" --run-dir "$run_dir")

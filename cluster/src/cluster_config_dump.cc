@@ -34,7 +34,9 @@ void dump_transport(std::ostream& o, const transport::TransportConfig& t) {
   if (!t.server.empty()) o << "\n  server: " << quoted(t.server);
   if (!t.profiles_file.empty()) o << "\n  profiles_file: " << quoted(t.profiles_file);
   o << "\n  shared_memory: " << yes(t.shared_memory) << "\n  topic_prefix: " << quoted(t.topic_prefix)
-    << "\n";
+    << "\n  security: " << t.security;
+  if (!t.security_dir.empty()) o << "\n  security_dir: " << quoted(t.security_dir);
+  o << "\n";
 }
 
 void dump_processes(std::ostream& o, const ClusterConfig& c) {

@@ -65,6 +65,7 @@ LabConfig read_lab(const YamlNode& root) {
   LabConfig lab;
   MapReader r(root);
   r.read("cluster_config", lab.cluster_config);
+  if (lab.cluster_config.empty()) r.fail("cluster_config", "must name a cluster file");
   r.read("domain_id", lab.domain_id, 0, 232);
   if (auto n = r.get("discovery")) {
     lab.discovery = read_string(*n);

@@ -16,6 +16,8 @@ transport:                       # Fast DDS 2.9; QoS profiles in deploy/dds/prof
   # listen_address: 10.0.0.2     # peers/server: this host's IPv4 address (absent = any)
   # server: "10.0.0.1:11811"     # server: the address of `fastdds discovery -i 0 -l IP -p PORT -b`
   shared_memory: false           # bool, shared memory between processes of one host (off: see docs/distributed.md)
+  security: off                  # DDS-Security: off | auth (PKI-DH) | access (+ signed governance and permissions) | encrypt (+ AES-GCM payloads)
+  # security_dir: "runs/security"  # auth/access/encrypt: the folder of deploy/security/make_pki.sh
 
 actor:
   publish_every_transitions: 32  # count, a batch leaves when this full or at an episode end

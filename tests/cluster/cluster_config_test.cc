@@ -32,6 +32,8 @@ ClusterConfig perturbed() {
   c.transport.profiles_file = "/tmp/profiles.xml";
   c.transport.shared_memory = true;  // not the default
   c.transport.topic_prefix = "t1";
+  c.transport.security = "encrypt";
+  c.transport.security_dir = "/tmp/pki";
   c.actor = {0, 16, false, 6, 2, {0.2, 0.3}, false, 5, 3};
   c.replay.service.pending_limit = 100;
   c.replay.demo_episodes = 0;  // algorithm1 off forces 0
@@ -59,6 +61,8 @@ TEST(ClusterConfigTest, DumpParsesBackToEveryField) {
   EXPECT_EQ(b.transport.profiles_file, a.transport.profiles_file);
   EXPECT_EQ(b.transport.shared_memory, a.transport.shared_memory);
   EXPECT_EQ(b.transport.topic_prefix, a.transport.topic_prefix);
+  EXPECT_EQ(b.transport.security, a.transport.security);
+  EXPECT_EQ(b.transport.security_dir, a.transport.security_dir);
   EXPECT_EQ(b.actor.publish_every_transitions, a.actor.publish_every_transitions);
   EXPECT_EQ(b.actor.objects, a.actor.objects);
   EXPECT_EQ(b.actor.targets, a.actor.targets);

@@ -14,9 +14,15 @@ flatslide_test(transport_convert_test
   LIBS flatslide_transport flatslide_idl_dds)
 target_include_directories(transport_convert_test PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/src)
 
-add_executable(transport_probe transport_probe.cc)
+add_executable(transport_probe transport_probe.cc test_util.cc)
 target_link_libraries(transport_probe PRIVATE flatslide_cli flatslide_transport flatslide_warnings)
+target_compile_definitions(transport_probe PRIVATE FLATSLIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 flatslide_help_test(transport_probe)
+# DDS-Security at each level with real processes and intruders (about a
+# minute; needs openssl, which setup.sh installs).
+add_test(NAME transport_security
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(transport_security PROPERTIES LABELS "security" TIMEOUT 180)
 add_test(NAME transport_netns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/netns_test.sh $<TARGET_FILE:transport_probe>)
 set_tests_properties(transport_netns PROPERTIES LABELS "netns" TIMEOUT 60 SKIP_RETURN_CODE 77)

@@ -26,6 +26,26 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
+TEST(TransportConfig, SecurityNeedsItsFolderAndAKnownLevel) {
+  const TransportConfig c =
+      read("transport:\n  security: access\n  security_dir: /tmp/pki\n");
+  EXPECT_EQ(c.security, "access");
+  EXPECT_EQ(c.security_dir, "/tmp/pki");
+  const std::string no_dir = error_of("transport:\n  security: encrypt\n");
+  EXPECT_NE(no_dir.find("security_dir"), std::string::npos) << no_dir;
+  const std::string bad = error_of("transport:\n  security: tls\n");
+  EXPECT_NE(bad.find("t.yaml:2"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("encrypt"), std::string::npos) << bad;  // the allowed values listed
+}
+
+TEST(TransportConfig, ARoleIsTheNamesLeadingLetters) {
+  EXPECT_EQ(role_of("actor12"), "actor");
+  EXPECT_EQ(role_of("learner0"), "learner");
+  EXPECT_EQ(role_of("monitor"), "monitor");
+  EXPECT_EQ(role_of("probe-read"), "");
+  EXPECT_EQ(role_of("actors"), "");
+}
+
 TEST(TransportConfig, ReadsEveryKey) {
   const TransportConfig c = read(
       "transport:\n  domain_id: 7\n  discovery: peers\n  peers: [10.0.0.2, 10.0.0.3]\n"

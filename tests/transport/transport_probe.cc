@@ -1,7 +1,9 @@
-// transport_probe: publishes or reads weights over the transport, for the
-// two-host (network namespace) test. Publisher: a 1 MB WeightsPacket every
+// transport_probe: publishes or reads weights (or transitions) over the
+// transport, for the two-host (network namespace) test and the security
+// test. Publisher: a 1 MB WeightsPacket (or a batch of 8 transitions) every
 // 200 ms until --seconds pass. Reader: exits 0 on the first valid sample,
-// 1 when --seconds pass without one.
+// 1 when --seconds pass without one. --name is the participant's name, whose
+// leading letters are its security role (transport.h role_of).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +12,7 @@
 
 #include "flatslide/cli.h"
 #include "flatslide/transport.h"
+#include "test_util.h"
 
 namespace {
 
@@ -18,6 +21,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Args {
   std::string mode;
+  std::string name;  // "" = probe-MODE
   TransportConfig config;
   double seconds = 20;  // s
 };
@@ -25,7 +29,12 @@ struct Args {
 void declare(flatslide::cli::Parser& p, Args& a) {
   p.positional("MODE", a.mode, "publish: 1 MB weights every 200 ms; read: exit 0 on the first "
                                "valid sample")
-      .one_of({"publish", "read"}).required();
+      .one_of({"publish", "read", "publish-transitions", "read-transitions"}).required();
+  p.option("--name", a.name, "NAME", "participant name (its security role: actor0, learner0, ...)")
+      .shows_default("probe-MODE");
+  p.option("--security", a.config.security, "LEVEL", "DDS-Security: off, auth, access, encrypt")
+      .one_of({"off", "auth", "access", "encrypt"});
+  p.option("--security-dir", a.config.security_dir, "DIR", "deploy/security/make_pki.sh's folder");
   p.option("--domain", a.config.domain_id, "N", "the DDS domain").range(0, 232);
   p.option("--peers", a.config.peers, "A,B", "discovery by these peers' IPv4 addresses");
   p.option("--listen", a.config.listen_address, "ADDR", "this host's IPv4 address");
@@ -47,6 +56,35 @@ int publish(flatslide::transport::Node& node, double seconds) {
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   return 0;
+}
+
+int publish_transitions(flatslide::transport::Node& node, double seconds) {
+  auto w = node.transitions_writer();
+  std::mt19937_64 rng(5);
+  flatslide::protocol::TransitionBatch b = flatslide::transport::test::random_batch(rng, 8, 3);
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < end) {
+    ++b.sequence;
+    if (!w.write(b)) std::cerr << "probe: " << w.last_error() << "\n";
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  return 0;
+}
+
+int read_transitions(flatslide::transport::Node& node, double seconds) {
+  auto r = node.transitions_reader();
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  flatslide::protocol::TransitionBatch b;
+  while (Clock::now() < end) {
+    if (r.take(b)) {
+      std::cout << "probe: received " << b.transitions.size() << " transitions\n";
+      return 0;
+    }
+    r.wait(std::chrono::milliseconds(100));
+  }
+  std::cerr << "probe: no valid transitions in " << seconds << " s (matched " << r.matched()
+            << ", rejected " << r.rejected() << ")\n";
+  return 1;
 }
 
 int read(flatslide::transport::Node& node, double seconds) {
@@ -74,7 +112,10 @@ int main(int argc, char** argv) {
   declare(p, a);
   return flatslide::cli::run_main(p, argc, argv, [&] {
     if (p.given("--peers")) a.config.discovery = "peers";
-    flatslide::transport::Node node(a.config, "probe-" + a.mode);
-    return a.mode == "publish" ? publish(node, a.seconds) : read(node, a.seconds);
+    flatslide::transport::Node node(a.config, a.name.empty() ? "probe-" + a.mode : a.name);
+    if (a.mode == "publish") return publish(node, a.seconds);
+    if (a.mode == "publish-transitions") return publish_transitions(node, a.seconds);
+    if (a.mode == "read-transitions") return read_transitions(node, a.seconds);
+    return read(node, a.seconds);
   });
 }

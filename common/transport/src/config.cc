@@ -1,6 +1,7 @@
 // TransportConfig: reading from YAML, validation, the default profiles file.
 #include <arpa/inet.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ namespace flatslide::transport {
 namespace {
 
 const std::vector<std::string_view> kDiscoveries = {"multicast", "peers", "server"};
+const std::vector<std::string_view> kSecurityLevels = {"off", "auth", "access", "encrypt"};
+const std::vector<std::string_view> kRoles = {"actor", "replay", "learner", "evaluator", "bridge",
+                                              "monitor"};
 
 // Reads an IPv4 address; `allow_empty` for "" = any.
 std::string read_ipv4(const YamlNode& n, bool allow_empty) {
@@ -30,9 +34,20 @@ void check_combination(const MapReader& r, const TransportConfig& c) {
   if (c.discovery == "peers" && c.peers.empty()) r.fail("peers", "needs at least one address with discovery 'peers'");
   if (c.discovery == "server" && c.server.empty()) r.fail("server", "needs ip:port with discovery 'server'");
   if (!valid_prefix(c.topic_prefix)) r.fail("topic_prefix", "'" + c.topic_prefix + "' is empty or not [A-Za-z0-9_/]");
+  if (c.security != "off" && c.security_dir.empty()) {
+    r.fail("security_dir", "needs the folder of deploy/security/make_pki.sh with security '" + c.security + "'");
+  }
 }
 
 }  // namespace
+
+std::string role_of(const std::string& name) {
+  const std::string letters = name.substr(0, name.find_first_of("0123456789-_"));
+  for (std::string_view r : kRoles) {
+    if (letters == r) return letters;
+  }
+  return "";
+}
 
 bool is_ipv4(const std::string& s) {
   in_addr a{};
@@ -67,6 +82,8 @@ void read_transport(const YamlNode& node, TransportConfig& c) {
   }
   r.read("shared_memory", c.shared_memory);
   r.read("topic_prefix", c.topic_prefix);
+  if (auto n = r.get("security")) c.security = std::string(kSecurityLevels[read_name(*n, kSecurityLevels)]);
+  r.read("security_dir", c.security_dir);
   r.finish();
   check_combination(r, c);
 }
@@ -92,6 +109,12 @@ std::string validate(const TransportConfig& c) {
   }
   if (!valid_prefix(c.topic_prefix)) {
     return "transport.topic_prefix '" + c.topic_prefix + "' is empty or has characters other than [A-Za-z0-9_/]";
+  }
+  if (std::find(kSecurityLevels.begin(), kSecurityLevels.end(), c.security) == kSecurityLevels.end()) {
+    return "transport.security '" + c.security + "' is none of off, auth, access, encrypt";
+  }
+  if (c.security != "off" && c.security_dir.empty()) {
+    return "transport.security_dir is empty with security '" + c.security + "'";
   }
   return {};
 }

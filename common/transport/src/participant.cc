@@ -48,6 +48,38 @@ void set_peers(const TransportConfig& c, dds::DomainParticipantQos& qos) {
   }
 }
 
+// file:// URI of a document in the security folder, which must exist.
+std::string security_file(const TransportConfig& c, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::absolute(std::filesystem::path(c.security_dir) / name);
+  if (!std::filesystem::is_regular_file(p)) {
+    throw std::runtime_error("transport: security '" + c.security + "' needs " + p.string() +
+                             " (deploy/security/make_pki.sh " + c.security_dir + " makes it)");
+  }
+  return "file://" + p.string();
+}
+
+// DDS-Security plugins and documents for `name`'s role (TransportConfig::security).
+void set_security(const TransportConfig& c, const std::string& name, dds::DomainParticipantQos& qos) {
+  const std::string role = role_of(name);
+  if (role.empty()) {
+    throw std::runtime_error("transport: participant '" + name + "' has no security role (its name " +
+                             "must start with actor, replay, learner, evaluator, bridge or monitor)");
+  }
+  auto& p = qos.properties().properties();
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  p.emplace_back(auth + "identity_ca", security_file(c, "ca_cert.pem"));
+  p.emplace_back(auth + "identity_certificate", security_file(c, role + "_cert.pem"));
+  p.emplace_back(auth + "private_key", security_file(c, role + "_key.pem"));
+  if (c.security == "auth") return;
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  p.emplace_back(access + "permissions_ca", security_file(c, "ca_cert.pem"));
+  p.emplace_back(access + "governance", security_file(c, "governance_" + c.security + ".p7s"));
+  p.emplace_back(access + "permissions", security_file(c, "permissions_" + role + ".p7s"));
+  if (c.security == "encrypt") p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 // A CLIENT of the discovery server `fastdds discovery -i 0`.
 void set_server(const TransportConfig& c, dds::DomainParticipantQos& qos) {
   std::string host;
@@ -77,6 +109,7 @@ dds::DomainParticipantQos participant_qos(const TransportConfig& c, const std::s
   if (!c.shared_memory) drop_shared_memory(qos);
   if (c.discovery == "peers") set_peers(c, qos);
   if (c.discovery == "server") set_server(c, qos);
+  if (c.security != "off") set_security(c, name, qos);
   return qos;
 }
 

@@ -34,7 +34,20 @@ struct TransportConfig {
   // as fast (docs/distributed.md).
   bool shared_memory = false;
   std::string topic_prefix = "flatslide";  // topics are "<prefix>/<kind>"
+  // DDS-Security (docs/distributed.md "Secured DDS"): "off"; "auth"
+  // (PKI-DH authentication under the lab's CA); "access" (plus the signed
+  // governance and each role's permissions: who may publish what);
+  // "encrypt" (plus AES-GCM payload protection). The documents come from
+  // deploy/security/make_pki.sh in security_dir; a participant's identity is
+  // the role its name starts with (actor3 -> actor; role_of()).
+  std::string security = "off";
+  std::string security_dir;  // absolute, or relative to the working directory
 };
+
+// The security role of a participant name: its leading letters ("actor3"
+// -> "actor", "learner0" -> "learner"); "" when that is not one of actor,
+// replay, learner, evaluator, bridge, monitor.
+std::string role_of(const std::string& participant_name);
 
 // Reads a `transport:` mapping (keys as the fields); throws ConfigError
 // naming file:line: key and the allowed values.
