@@ -120,7 +120,8 @@ void load_actor(const Args& a, ClusterSettings& s, Acting& out) {
   }
   out.agent = make_configured_agent(s);
   if (a.live) {
-    out.node = std::make_unique<transport::Node>(s.cluster.transport, kWho);
+    // "bridge": the participant's security role (transport::role_of).
+    out.node = std::make_unique<transport::Node>(s.cluster.transport, "bridge");
     out.live = std::make_unique<LiveWeights>(out.node->weights_reader(), *out.agent);
     out.start_heartbeat(s.cluster.status_period);
   } else {

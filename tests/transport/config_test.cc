@@ -42,6 +42,7 @@ TEST(TransportConfig, ARoleIsTheNamesLeadingLetters) {
   EXPECT_EQ(role_of("actor12"), "actor");
   EXPECT_EQ(role_of("learner0"), "learner");
   EXPECT_EQ(role_of("monitor"), "monitor");
+  EXPECT_EQ(role_of("bridge"), "bridge");
   EXPECT_EQ(role_of("probe-read"), "");
   EXPECT_EQ(role_of("actors"), "");
 }
