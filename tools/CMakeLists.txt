@@ -39,9 +39,14 @@ flatslide_help_test(plot_metrics)
 if(TARGET flatslide_algo)
   add_executable(evaluate evaluate.cc)
   target_link_libraries(evaluate PRIVATE flatslide_cli flatslide_trainer flatslide_algo flatslide_config
-    flatslide_warnings)
+    flatslide_weights flatslide_warnings)
   flatslide_help_test(evaluate)
   flatslide_bad_flag_test(evaluate --episodes abc)
+  # export_weights: a checkpoint's acting networks as one file (models/).
+  add_executable(export_weights export_weights.cc)
+  target_link_libraries(export_weights PRIVATE flatslide_cli flatslide_trainer flatslide_algo
+    flatslide_config flatslide_weights flatslide_warnings)
+  flatslide_help_test(export_weights)
 endif()
 
 # monitor: the distributed run's progress line (status and eval topics).

@@ -12,6 +12,8 @@
 #include "flatslide/rollout.h"
 #include "flatslide/scene_file.h"
 #include "flatslide/train_settings.h"
+#include "flatslide/weights_codec.h"
+#include "flatslide/weights_file.h"
 
 #include "flatslide/cli.h"
 
@@ -21,6 +23,7 @@ namespace {
 struct Args {
   std::string config;
   std::string checkpoint;  // <run>/checkpoint; "" = the scripted expert
+  std::string weights;     // a weights file (weights_file.h) instead of a checkpoint
   std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};
   int episodes = 0;        // per suite, 0 = all
   bool layer_norm = PerObjectTd3Config{}.actor.layer_norm;  // the default agent's
@@ -36,12 +39,15 @@ constexpr const char* kDescription =
     "it was trained (defaults: the default agent's, --layer-norm 1), or all of them\n"
     "from --train-config, or, when none of these is given, from RUN/train.yaml\n"
     "when the run wrote one) on the suite files deploy/suites/<name>.yaml,\n"
-    "or of the scripted expert without --checkpoint. Prints one line per suite and\n"
+    "or of the scripted expert without --checkpoint. --weights FILE takes the\n"
+    "acting networks alone (models/*.weights, tools/export_weights) with the\n"
+    "settings of --train-config (default deploy/config/train.yaml). Prints one line per suite and\n"
     "a last JSON line with success_<suite> (percent), actions_<suite> (mean over all\n"
     "episodes) and actions_success_<suite> (mean over the successful ones).";
 
 void declare(cli::Parser& p, Args& a) {
   p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the agent; none: the scripted expert");
+  p.option("--weights", a.weights, "FILE", "the agent's acting networks instead (models/)");
   p.option("--layer-norm", a.layer_norm, "0|1", "the agent's networks have layer norm");
   p.option("--suites", a.suites, "r3,c3,...", "suite names (deploy/suites/<name>.yaml)");
   p.option("--algo", a.algo, "NAME", "the agent's algorithm")
@@ -57,10 +63,15 @@ int run(const Args& a) {
   AgentConfig ac;
   ObservationConfig oc;
   // The run's settings unless the agent is described by flags instead.
-  const std::string path =
-      a.checkpoint.empty() || (a.agent_flags && a.train_config.empty())
-          ? ""
-          : checkpoint_train_settings_path(a.checkpoint, a.train_config);
+  if (!a.weights.empty() && !a.checkpoint.empty()) {
+    throw std::invalid_argument("--weights and --checkpoint: give one of them");
+  }
+  std::string path;
+  if (!a.weights.empty()) {
+    path = a.train_config.empty() ? default_train_settings_path() : a.train_config;
+  } else if (!a.checkpoint.empty() && !(a.agent_flags && a.train_config.empty())) {
+    path = checkpoint_train_settings_path(a.checkpoint, a.train_config);
+  }
   if (!path.empty()) {
     std::fprintf(stderr, "evaluate: agent settings from %s\n", path.c_str());
     const TrainSettings s = load_train_settings(path);
@@ -75,9 +86,13 @@ int run(const Args& a) {
   }
   std::unique_ptr<Agent> agent;
   ScriptedExpert expert;
-  if (!a.checkpoint.empty()) {
+  if (!a.checkpoint.empty() || !a.weights.empty()) {
     agent = make_agent(ac, oc, app.sim.workspace, app.task, app.sim.primitive);
-    agent->load(std::filesystem::path(a.checkpoint) / "agent");
+    if (a.weights.empty()) {
+      agent->load(std::filesystem::path(a.checkpoint) / "agent");
+    } else {
+      unpack_weights(load_weights_file(a.weights), *agent);
+    }
   }
   const std::string name = agent ? std::string(algorithm_name(ac.algorithm)) : "expert";
   SlideEnv env({app.sim, app.task, app.reward});

@@ -21,13 +21,15 @@
 #include "flatslide/sim_lab.h"
 #include "flatslide/sim_suites.h"
 #include "flatslide/train_settings.h"
+#include "flatslide/weights_codec.h"
+#include "flatslide/weights_file.h"
 
 namespace flatslide {
 namespace {
 
 struct Args {
   ProcessArgs process;  // --config, --train-config, --cluster-config, --run-dir, --domain
-  std::string robot_config, objects, checkpoint, camera;
+  std::string robot_config, objects, checkpoint, weights, camera;
   bool expert = false, live = false, sim = false, repeat = false, dry_run = false, step = false, pictures = true;
   std::vector<std::string> suites = {"r3", "r6", "r9"};
   int episodes = 20;
@@ -38,13 +40,15 @@ constexpr const char* kDescription =
     "One episode on the UR3 (--camera and robot.yaml's controller), or with --sim\n"
     "episodes of the suites' scenes in the simulated lab (MuJoCo world, simulated\n"
     "camera, fake UR controller on loopback TCP). The policy: a trainer checkpoint's\n"
-    "agent (its run's train.yaml), the learner's weights topic (--live, newest\n"
+    "agent (its run's train.yaml), a weights file (--weights, models/; settings\n"
+    "from --train-config), the learner's weights topic (--live, newest\n"
     "weights between episodes) or --expert. Every step goes to\n"
     "RUN_DIR/bridge/steps.jsonl (and pictures). Last line: one JSON object.";
 
 void declare(cli::Parser& p, Args& a) {
   add_process_flags(p, a.process);
   p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the policy's weights (settings: the run's train.yaml)");
+  p.option("--weights", a.weights, "FILE", "a weights file instead (models/; tools/export_weights)");
   p.option("--live", a.live, "0|1", "the learner's weights topic instead (cluster.yaml's transport)");
   p.option("--expert", a.expert, "0|1", "act with the scripted expert instead");
   p.option("--repeat", a.repeat, "0|1", "--sim: go through the suites again until stopped");
@@ -108,8 +112,9 @@ struct Acting {
 };
 
 void load_actor(const Args& a, ClusterSettings& s, Acting& out) {
-  if (int(a.expert) + int(a.live) + int(!a.checkpoint.empty()) != 1) {
-    throw std::invalid_argument("give one of --checkpoint RUN/checkpoint, --live 1 and --expert 1");
+  if (int(a.expert) + int(a.live) + int(!a.checkpoint.empty()) + int(!a.weights.empty()) != 1) {
+    throw std::invalid_argument(
+        "give one of --checkpoint RUN/checkpoint, --weights FILE, --live 1 and --expert 1");
   }
   if (a.expert) {
     out.actor = policy_actor(out.expert);
@@ -124,6 +129,8 @@ void load_actor(const Args& a, ClusterSettings& s, Acting& out) {
     out.node = std::make_unique<transport::Node>(s.cluster.transport, "bridge");
     out.live = std::make_unique<LiveWeights>(out.node->weights_reader(), *out.agent);
     out.start_heartbeat(s.cluster.status_period);
+  } else if (!a.weights.empty()) {
+    unpack_weights(load_weights_file(a.weights), *out.agent);
   } else {
     out.agent->load(std::filesystem::path(a.checkpoint) / "agent");
   }
