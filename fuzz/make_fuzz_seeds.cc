@@ -52,8 +52,9 @@ void yaml_seeds(const std::filesystem::path& dir) {
                              flatslide::load_suite_file((root / "deploy/suites/r3.yaml").string()).scenes.at(0));
   const std::string files[] = {"deploy/config/default.yaml", "deploy/config/train.yaml",
                                "deploy/config/cluster.yaml", "", "deploy/suites/r3.yaml",
-                               "deploy/config/robot.yaml", "deploy/config/objects.yaml"};
-  for (int i = 0; i < 7; ++i) {
+                               "deploy/config/robot.yaml", "deploy/config/objects.yaml",
+                               "deploy/config/lab.example.yaml"};
+  for (int i = 0; i < 8; ++i) {
     const std::string text = files[i].empty() ? text_of(scene) : text_of(root / files[i]);
     put(dir / "config" / ("reader_" + std::to_string(i)), std::string(1, char(i)) + text);
   }
