@@ -1,8 +1,10 @@
 // monitor: the distributed run's progress line, from the status and eval
 // topics (any host of the DDS domain). See --help.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -28,7 +30,17 @@ struct Options {
   int64_t until_updates = 0;     // exit 0 once the learner reports this many updates
   int64_t until_weights = 0;     // ... and every actor acts on at least this version
   int actors = 0;                // how many actors --until-weights waits for
+  std::string status_log;        // every status report as a JSON line here ("" = none)
 };
+
+// `s` for inside a JSON string: quotes, backslashes and controls dropped.
+std::string json_text(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out;
+}
 
 double value(const protocol::StatusReport& r, const std::string& key, double fallback = 0) {
   for (const auto& [k, v] : r.values) {
@@ -41,7 +53,17 @@ class Monitor {
  public:
   Monitor(const ClusterSettings& s, const Options& o)
       : s_(s), o_(o), node_(s.cluster.transport, "monitor"), status_(node_.status_reader()),
-        evals_(node_.eval_reader()) {}
+        evals_(node_.eval_reader()) {
+    if (!o.status_log.empty()) {
+      log_ = std::fopen(o.status_log.c_str(), "a");
+      if (log_ == nullptr) throw std::runtime_error("monitor: cannot write " + o.status_log);
+    }
+  }
+  ~Monitor() {
+    if (log_ != nullptr) std::fclose(log_);
+  }
+  Monitor(const Monitor&) = delete;
+  Monitor& operator=(const Monitor&) = delete;
 
   int run() {
     const auto start = Clock::now();
@@ -73,9 +95,30 @@ class Monitor {
     while (status_.take(r)) {
       const std::string key = r.process + std::to_string(r.id);
       seen_[key] = {r, Clock::now()};
+      if (log_ != nullptr) write_status(r);
     }
     protocol::EvalReport e;
     while (evals_.take(e)) evals_by_suite_[e.suite] = e;
+  }
+
+  // {"t": unix s, "process", "id", "incarnation", "uptime_s", "values": {...}}
+  void write_status(const protocol::StatusReport& r) {
+    const double t = std::chrono::duration<double>(
+                         std::chrono::system_clock::now().time_since_epoch()).count();
+    std::fprintf(log_, "{\"t\": %.3f, \"process\": \"%s\", \"id\": %u, \"incarnation\": \"%llu\", "
+                       "\"uptime_s\": %.3f, \"values\": {", t, json_text(r.process).c_str(), r.id,
+                 static_cast<unsigned long long>(r.incarnation), r.uptime_s);
+    for (size_t i = 0; i < r.values.size(); ++i) {
+      const double v = r.values[i].second;
+      std::fprintf(log_, "%s\"%s\": ", i ? ", " : "", json_text(r.values[i].first).c_str());
+      if (std::isfinite(v)) {
+        std::fprintf(log_, "%.17g", v);
+      } else {
+        std::fprintf(log_, "null");
+      }
+    }
+    std::fprintf(log_, "}}\n");
+    std::fflush(log_);
   }
 
   const protocol::StatusReport* find(const std::string& key) const {
@@ -168,6 +211,7 @@ class Monitor {
   std::map<std::string, Seen> seen_;
   std::map<std::string, protocol::EvalReport> evals_by_suite_;
   double last_inserts_ = 0, last_inserts_t_ = 0;
+  std::FILE* log_ = nullptr;
 };
 
 constexpr const char* kDescription =
@@ -184,6 +228,7 @@ void declare(cli::Parser& p, Options& o) {
   p.option("--until-weights", o.until_weights, "V",
            "exit 0 once --actors actors act on weights >= V, 0: never");
   p.option("--actors", o.actors, "N", "how many actors --until-weights waits for (at least 1)");
+  p.option("--status-log", o.status_log, "FILE", "append every status report to FILE as a JSON line");
   add_process_flags(p, o.process);
 }
 

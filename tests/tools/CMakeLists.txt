@@ -27,3 +27,9 @@ if(TARGET check_config AND TARGET evaluate)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reproduce_smoke_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(reproduce_smoke_test PROPERTIES LABELS "long" TIMEOUT 600)
 endif()
+# deploy/soak_report.py's figures from a hand-made soak run directory.
+if(FLATSLIDE_DEBIAN_PYTHON)
+  add_test(NAME soak_report_test
+           COMMAND ${FLATSLIDE_DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/deploy/test_soak_report.py)
+  set_tests_properties(soak_report_test PROPERTIES LABELS "unit" TIMEOUT 60)
+endif()

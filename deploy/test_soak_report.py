@@ -1,0 +1,49 @@
+"""deploy/soak_report.py on a hand-made run directory (ctest soak_report_test)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class SoakReportTest(unittest.TestCase):
+    def test_memory_stalls_and_counts(self):
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "soak"))
+            os.makedirs(os.path.join(d, "logs"))
+            with open(os.path.join(d, "soak", "rss.tsv"), "w") as f:
+                for t, kb in ((0, 1000), (50, 2000), (100, 2100)):  # second half 2000 -> 2100
+                    f.write(f"{t} learner 11 {kb}\n")
+                f.write("0 actor0 12 500\n100 actor0 12 500\n")
+            rows = [(0, "learner", 0, 0), (1, "learner", 0, 0), (2, "learner", 0, 10),
+                    (3, "learner", 0, 20), (9, "learner", 0, 20), (10, "learner", 0, 30),
+                    (0, "actor", 0, 1), (1, "actor", 0, 2), (4, "actor", 0, 3)]
+            with open(os.path.join(d, "soak", "status.jsonl"), "w") as f:
+                for t, proc, i, v in rows:
+                    key = "updates" if proc == "learner" else "env_steps"
+                    f.write(json.dumps({"t": t, "process": proc, "id": i, "incarnation": "7",
+                                        "uptime_s": t, "values": {key: v}}) + "\n")
+                f.write(json.dumps({"t": 11, "process": "actor", "id": 0, "incarnation": "8",
+                                    "uptime_s": 0, "values": {"env_steps": 3}}) + "\n")
+                f.write('{"t": 12, "proc')  # cut by the stop
+            with open(os.path.join(d, "logs", "actor0.log"), "w") as f:
+                f.write("actor0: stopping after 3 episodes; published 40 transitions in 2 batches\n")
+            with open(os.path.join(d, "logs", "replay.log"), "w") as f:
+                f.write("replay: received from actor 0: 38 transitions in 2 batches\n"
+                        "replay: lost batches 1, duplicates 0, rejected transitions 0\n")
+            out = subprocess.run([sys.executable, os.path.join(HERE, "soak_report.py"), d,
+                                  "--actors", "1"], capture_output=True, text=True, check=True)
+        r = json.loads(out.stdout.strip().splitlines()[-1])
+        self.assertEqual(r["memory"]["learner"], {"peak_rss_mb": 2.1, "second_half_growth_pct": 5.0})
+        self.assertEqual(r["learner_longest_stall_s"], 7.0)  # 20 from t=3 to 30 at t=10
+        self.assertEqual(r["actor_longest_stall_s"], 3.0)
+        self.assertEqual(r["restarts"]["actor0"], 1)
+        self.assertEqual(r["transitions"], {"published": 40, "received": 38, "lost_batches": 1,
+                                            "duplicate_batches": 0})
+
+
+if __name__ == "__main__":
+    unittest.main()
