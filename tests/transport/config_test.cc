@@ -31,6 +31,7 @@ TEST(TransportConfig, SecurityNeedsItsFolderAndAKnownLevel) {
       read("transport:\n  security: access\n  security_dir: /tmp/pki\n");
   EXPECT_EQ(c.security, "access");
   EXPECT_EQ(c.security_dir, "/tmp/pki");
+  EXPECT_EQ(read("transport:\n  security: false\n").security, "off");  // PyYAML's `off`
   const std::string no_dir = error_of("transport:\n  security: encrypt\n");
   EXPECT_NE(no_dir.find("security_dir"), std::string::npos) << no_dir;
   const std::string bad = error_of("transport:\n  security: tls\n");

@@ -82,7 +82,14 @@ void read_transport(const YamlNode& node, TransportConfig& c) {
   }
   r.read("shared_memory", c.shared_memory);
   r.read("topic_prefix", c.topic_prefix);
-  if (auto n = r.get("security")) c.security = std::string(kSecurityLevels[read_name(*n, kSecurityLevels)]);
+  if (auto n = r.get("security")) {
+    // YAML 1.1 tools (PyYAML) read `off` as a boolean and write it back as
+    // `false`: both mean off.
+    const std::string text = read_string(*n);
+    c.security = text == "false" || text == "no"
+                     ? "off"
+                     : std::string(kSecurityLevels[read_name(*n, kSecurityLevels)]);
+  }
   r.read("security_dir", c.security_dir);
   r.finish();
   check_combination(r, c);
