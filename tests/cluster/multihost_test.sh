@@ -18,10 +18,14 @@ domain=$((1 + (id + 7) % 232))
 dir=$(mktemp -d /tmp/flatslide_multihost.XXXXXX)
 pids=()
 cleanup() {
-  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
-  # Until they have exited (kill -0 succeeds while any runs), at most 10 s.
-  for _ in $(seq 100); do kill -0 "${pids[@]}" 2>/dev/null || break; sleep 0.1; done
+  # TERM, not INT: a background job of a non-interactive shell ignores INT,
+  # and run_local.sh cannot trap what it was started ignoring.
+  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  # Until they have exited (kill -0 succeeds while any runs), at most 20 s.
+  for _ in $(seq 200); do kill -0 "${pids[@]}" 2>/dev/null || break; sleep 0.1; done
   for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; wait "$p" 2>/dev/null; done
+  # Whatever of the run is left (its command lines name the run's folder).
+  pkill -9 -f -- "$dir" 2>/dev/null
   netns_del "$a" "$b"
   rm -rf "$dir" "$root/runs/lab_$a.cluster.yaml" "$root/runs/lab_$b.cluster.yaml"
 }
