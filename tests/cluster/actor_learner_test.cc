@@ -156,6 +156,19 @@ TEST(LearnerCoreTest, OnlyGreedyEpisodesMeasureZeta) {
   EXPECT_EQ(learner.curriculum_mu(), 3);
 }
 
+// The first `n` transitions a fresh actor (fixed scenes) publishes.
+std::vector<Transition> actor_transitions(size_t n) {
+  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
+  std::vector<Transition> out;
+  protocol::TransitionBatch b;
+  while (out.size() < n) {
+    actor.step();
+    while (actor.take_batch(b)) out.insert(out.end(), b.transitions.begin(), b.transitions.end());
+  }
+  out.resize(n);
+  return out;
+}
+
 TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
   LearnerConfig c;
   c.publish_every_updates = 3;
@@ -163,14 +176,7 @@ TEST(LearnerCoreTest, WeightsAreDueAtStartAndEveryKUpdates) {
   LearnerCore learner(world(), c, small_learner_model(), small_learned(), fresh_dir("flatslide_learner_k"));
   EXPECT_TRUE(learner.weights_due());
   EXPECT_EQ(learner.next_weights().version, 1u);
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
-  std::vector<Transition> batch;
-  protocol::TransitionBatch b;
-  while (batch.size() < 8) {
-    actor.step();
-    while (actor.take_batch(b)) batch.insert(batch.end(), b.transitions.begin(), b.transitions.end());
-  }
-  batch.resize(8);
+  const std::vector<Transition> batch = actor_transitions(8);
   int published = 0;
   for (int i = 0; i < 9; ++i) {
     learner.train(batch, 0);
@@ -257,14 +263,7 @@ TEST(LearnerCoreTest, AFailedLoadLeavesTheCoreAsItWas) {
   LearnerModel m = small_learner_model();
   m.curriculum.window = 2;
   LearnerCore a(world(), c, m, small_learned(), dir / "a");
-  ActorCore actor(world(), fixed_actor(0), small_actor_model(), small_learned(), 1);
-  std::vector<Transition> batch;
-  protocol::TransitionBatch b;
-  while (batch.size() < 8) {
-    actor.step();
-    while (actor.take_batch(b)) batch.insert(batch.end(), b.transitions.begin(), b.transitions.end());
-  }
-  batch.resize(8);
+  const std::vector<Transition> batch = actor_transitions(8);
   for (int i = 0; i < 3; ++i) a.train(batch, 0);
   protocol::EpisodeResult r;
   r.objects = 2;

@@ -24,24 +24,27 @@ std::vector<int> by_q(const ActionChoice& c) {
   return order;
 }
 
-// The greedy choice (vetoed) for `env`'s state: Q1 and pi of every object.
-ActionChoice greedy_choice(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
-                           std::vector<float>& columns) {
+// The agent's greedy choice for `env`'s state under `veto` (none: every
+// slidable object): Q1 and pi of every object.
+ActionChoice greedy_act(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
+                        std::vector<float>& columns, const ActVeto& veto = {}) {
   const int n = static_cast<int>(env.states().size());
   columns.resize(static_cast<size_t>(n) * obs.object_dim());
   obs.build(env.scene(), env.states(), columns.data());
   std::mt19937_64 unused(0);  // greedy: act draws nothing
-  return agent.act(columns.data(), n, Exploration{}, unused, make_act_veto(env, agent));
+  return agent.act(columns.data(), n, Exploration{}, unused, veto);
+}
+
+// The greedy choice as acting makes it, vetoes applied.
+ActionChoice greedy_choice(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
+                           std::vector<float>& columns) {
+  return greedy_act(agent, obs, env, columns, make_act_veto(env, agent));
 }
 
 // max_k Q1(s, o^k, pi(s, o^k)) over the slidable objects of `env`'s state.
 double state_value(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
                    std::vector<float>& columns) {
-  const int n = static_cast<int>(env.states().size());
-  columns.resize(static_cast<size_t>(n) * obs.object_dim());
-  obs.build(env.scene(), env.states(), columns.data());
-  std::mt19937_64 unused(0);  // greedy: act draws nothing
-  const ActionChoice c = agent.act(columns.data(), n, Exploration{}, unused);
+  const ActionChoice c = greedy_act(agent, obs, env, columns);
   double best = -std::numeric_limits<double>::infinity();
   for (float q : c.q) {
     if (!std::isnan(q)) best = std::max(best, double(q));

@@ -78,8 +78,8 @@ template <class T>
 bool Reader<T>::take(T& out) {
   if (!core_) return false;
   const auto& sample = *static_cast<const typename detail::Idl<T>::type*>(core_->scratch());
+  count_undecodable();  // once per call: a mutex, not on every sample
   while (core_->take()) {
-    count_undecodable();
     std::string e;
     if (sample.protocol_version() == detail::kUndecodable) {
       e = "undecodable payload (CDR)";
