@@ -68,13 +68,15 @@ double plan_drag_us(const SlideEnv& env, const AppConfig& app) {
 }
 
 // ms per greedy action of an untrained agent with `lookahead` candidates
-// searched `depth` slides deep (act_lookahead.h) on env's 9-object scene:
+// searched `depth` slides deep, each scored after `rollout` greedy twin steps
+// (act_lookahead.h) on env's 9-object scene:
 // what the look-ahead adds to the evaluator's and the bridge's steps (twin
 // builds, slides, policy passes).
 double lookahead_act_ms(const SlideEnv& env, ObservationBuilder& obs, PerObjectTd3Config config,
-                        int lookahead, int depth, const AppConfig& app) {
+                        int lookahead, int depth, int rollout, const AppConfig& app) {
   config.lookahead = lookahead;
   config.lookahead_depth = depth;
+  config.lookahead_rollout = rollout;
   PerObjectTd3Agent agent(obs.object_dim(), config, app.sim.primitive);
   AgentPolicy policy(agent, obs);
   const int acts = 20;
@@ -169,8 +171,10 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
   const double plan_us = plan_drag_us(env, app);
-  const double lookahead_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, app);
-  const double depth2_ms = lookahead_act_ms(env, obs, oc, lookahead, 2, app);
+  const double lookahead_ms =
+      lookahead_act_ms(env, obs, oc, lookahead, oc.lookahead_depth, oc.lookahead_rollout, app);
+  const double depth2_ms = lookahead_act_ms(env, obs, oc, lookahead, 2, 0, app);
+  const double rollout5_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, 5, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -180,12 +184,15 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
   std::printf("drag plan (reach, table and shove guards) of one of 9 objects: %.2f us CPU\n",
               plan_us);
-  std::printf("greedy action among 9 objects with the look-ahead (agent.lookahead %d): %.1f ms CPU, "
-              "%.1f ms two slides deep\n", lookahead, lookahead_ms, depth2_ms);
+  std::printf("greedy action among 9 objects with the look-ahead as configured (lookahead %d, "
+              "depth %d, rollout %d): %.1f ms CPU; %.1f ms two slides deep, %.1f ms with a "
+              "5-step rollout\n", lookahead, oc.lookahead_depth, oc.lookahead_rollout,
+              lookahead_ms, depth2_ms, rollout5_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
-              "\"act_lookahead_depth2_ms_n9\": %.1f}\n",
-              1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms);
+              "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f}\n",
+              1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
+              rollout5_ms);
   return 0;
 }
 

@@ -37,6 +37,8 @@ void declare(flatslide::cli::Parser& p, Args& a) {
   p.option("--security-dir", a.config.security_dir, "DIR", "deploy/security/make_pki.sh's folder");
   p.option("--domain", a.config.domain_id, "N", "the DDS domain").range(0, 232);
   p.option("--peers", a.config.peers, "A,B", "discovery by these peers' IPv4 addresses");
+  p.option("--server", a.config.server, "IP:PORT",
+           "discovery through the server `fastdds discovery -i 0 -l IP -p PORT`");
   p.option("--listen", a.config.listen_address, "ADDR", "this host's IPv4 address");
   p.option("--shm", a.config.shared_memory, "0|1", "shared-memory transport");
   p.option("--prefix", a.config.topic_prefix, "P", "topic prefix");
@@ -112,6 +114,7 @@ int main(int argc, char** argv) {
   declare(p, a);
   return flatslide::cli::run_main(p, argc, argv, [&] {
     if (p.given("--peers")) a.config.discovery = "peers";
+    if (p.given("--server")) a.config.discovery = "server";
     flatslide::transport::Node node(a.config, a.name.empty() ? "probe-" + a.mode : a.name);
     if (a.mode == "publish") return publish(node, a.seconds);
     if (a.mode == "publish-transitions") return publish_transitions(node, a.seconds);
