@@ -19,24 +19,32 @@ target_link_libraries(flatslide_idl_proto PUBLIC protobuf::libprotobuf)
 set_target_properties(flatslide_idl_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # flatslide.idl (the DDS messages of common/protocol) through fastddsgen, into
-# the build tree; compiled into flatslide_idl_dds. No -typeobject (see
-# ../shared/notes/fast-dds-2.9.md: it costs per construction and raced
-# discovery once).
+# the build tree; compiled into flatslide_idl_dds. With -typeobject, so that
+# participants can publish XTypes type objects and other tools see our types
+# (transport.type_information). Its constructors' calls to
+# registerflatslideTypes() are cut out: they cost per construction (every
+# ObjectRecord of a batch) and raced discovery once
+# (../shared/notes/fast-dds-2.9.md); the transport registers once per
+# process, before its first participant (participant.cc).
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+find_program(SED sed REQUIRED)
 set(flatslide_dds_gen ${CMAKE_CURRENT_BINARY_DIR}/gen_dds/flatslide/idl)
 set(flatslide_dds_sources
   ${flatslide_dds_gen}/flatslide.cxx
   ${flatslide_dds_gen}/flatslide.h
   ${flatslide_dds_gen}/flatslidePubSubTypes.cxx
-  ${flatslide_dds_gen}/flatslidePubSubTypes.h)
+  ${flatslide_dds_gen}/flatslidePubSubTypes.h
+  ${flatslide_dds_gen}/flatslideTypeObject.cxx
+  ${flatslide_dds_gen}/flatslideTypeObject.h)
 add_custom_command(
   OUTPUT ${flatslide_dds_sources}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${flatslide_dds_gen}
-  COMMAND ${FASTDDSGEN} -replace -d ${flatslide_dds_gen} ${CMAKE_CURRENT_SOURCE_DIR}/flatslide.idl
+  COMMAND ${FASTDDSGEN} -replace -typeobject -d ${flatslide_dds_gen} ${CMAKE_CURRENT_SOURCE_DIR}/flatslide.idl
+  COMMAND ${SED} -i -e "/^ *registerflatslideTypes();$/d" ${flatslide_dds_gen}/flatslide.cxx
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flatslide.idl
-  COMMENT "fastddsgen flatslide.idl"
+  COMMENT "fastddsgen -typeobject flatslide.idl"
   VERBATIM)
 add_library(flatslide_idl_dds STATIC ${flatslide_dds_sources})
 # Consumers include "flatslide/idl/flatslide.h" and ".../flatslidePubSubTypes.h".

@@ -16,6 +16,8 @@ transport:                       # Fast DDS 2.9; QoS profiles in deploy/dds/prof
   # listen_address: 10.0.0.2     # peers/server: this host's IPv4 address (absent = any)
   # server: "10.0.0.1:11811"     # server: the address of `fastdds discovery -i 0 -l IP -p PORT -b`
   shared_memory: false           # bool, shared memory between processes of one host (off: see docs/distributed.md)
+  # topic_prefix: flatslide      # topics "<prefix>/<kind>"; "rt/flatslide" = ROS 2's names (/flatslide/<kind>)
+  type_object: true              # bool, endpoints announce their XTypes type objects, so other DDS tools see our types
   security: off                  # DDS-Security: off | auth (PKI-DH) | access (+ signed governance and permissions) | encrypt (+ AES-GCM payloads)
   # security_dir: "runs/security"  # auth/access/encrypt: the folder of deploy/security/make_pki.sh
 

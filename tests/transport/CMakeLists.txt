@@ -3,7 +3,7 @@
 # (transport_convert_test); the netns test runs two processes on two
 # network namespaces (label "netns", needs root and `ip netns`).
 flatslide_test(transport_test
-  SOURCES roundtrip_test.cc reject_test.cc config_test.cc test_util.cc
+  SOURCES roundtrip_test.cc reject_test.cc config_test.cc type_object_test.cc test_util.cc
   LIBS flatslide_transport flatslide_idl_dds)
 # The reject tests write raw IDL samples through the internal endpoints.
 target_include_directories(transport_test PRIVATE ${PROJECT_SOURCE_DIR}/common/transport/src)

@@ -51,13 +51,14 @@ TEST(TransportConfig, ARoleIsTheNamesLeadingLetters) {
 TEST(TransportConfig, ReadsEveryKey) {
   const TransportConfig c = read(
       "transport:\n  domain_id: 7\n  discovery: peers\n  peers: [10.0.0.2, 10.0.0.3]\n"
-      "  listen_address: 10.0.0.1\n  shared_memory: true\n  topic_prefix: run1\n");
+      "  listen_address: 10.0.0.1\n  shared_memory: true\n  topic_prefix: rt/run1\n  type_object: false\n");
   EXPECT_EQ(c.domain_id, 7);
   EXPECT_EQ(c.discovery, "peers");
   EXPECT_EQ(c.peers, (std::vector<std::string>{"10.0.0.2", "10.0.0.3"}));
   EXPECT_EQ(c.listen_address, "10.0.0.1");
   EXPECT_TRUE(c.shared_memory);
-  EXPECT_EQ(c.topic_prefix, "run1");
+  EXPECT_EQ(c.topic_prefix, "rt/run1");
+  EXPECT_FALSE(c.type_object);
   EXPECT_EQ(validate(c), "");
 }
 

@@ -82,6 +82,7 @@ void read_transport(const YamlNode& node, TransportConfig& c) {
   }
   r.read("shared_memory", c.shared_memory);
   r.read("topic_prefix", c.topic_prefix);
+  r.read("type_object", c.type_object);
   if (auto n = r.get("security")) {
     // YAML 1.1 tools (PyYAML) read `off` as a boolean and write it back as
     // `false`: both mean off.

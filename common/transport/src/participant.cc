@@ -12,6 +12,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "flatslide/idl/flatslideTypeObject.h"
 #include "net_address.h"
 
 namespace flatslide::transport::detail {
@@ -129,9 +130,14 @@ void load_profiles(const std::string& path) {
   loaded.insert(path);
 }
 
-Participant::Participant(const TransportConfig& c, const std::string& name) : profiles_file_(profiles_path(c)) {
+Participant::Participant(const TransportConfig& c, const std::string& name)
+    : profiles_file_(profiles_path(c)), type_object_(c.type_object) {
   if (std::string e = validate(c); !e.empty()) throw std::runtime_error("transport: " + e);
   load_profiles(profiles_file_);
+  // The type objects, once per process and before any participant's
+  // discovery thread reads the factory (idl/CMakeLists.txt says why here).
+  static std::once_flag types_registered;
+  std::call_once(types_registered, [] { registerflatslideTypes(); });
   auto* factory = dds::DomainParticipantFactory::get_instance();
   participant_ = factory->create_participant(static_cast<dds::DomainId_t>(c.domain_id),
                                              participant_qos(c, name, profiles_file_));
@@ -162,6 +168,8 @@ dds::Topic* Participant::acquire_topic(const std::string& name, dds::TopicDataTy
     return it->second.first;
   }
   const std::string type_name = support.get_type_name();
+  type->auto_fill_type_object(type_object_);
+  type->auto_fill_type_information(false);  // TransportConfig::type_object says why
   if (participant_->find_type(type_name).empty() && support.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("transport: Fast DDS could not register type " + type_name);
   }

@@ -44,6 +44,7 @@ class Participant {
   std::map<std::string, std::pair<eprosima::fastdds::dds::Topic*, int>> topics_;  // name -> (topic, users)
   std::mutex mutex_;
   std::string profiles_file_;
+  bool type_object_ = true;  // TransportConfig::type_object
 };
 
 // Loads the XML profiles once per process; throws when the file is missing

@@ -33,7 +33,15 @@ struct TransportConfig {
   // into the old one; UDP with 4 MB socket buffers carries the same traffic
   // as fast (docs/distributed.md).
   bool shared_memory = false;
-  std::string topic_prefix = "flatslide";  // topics are "<prefix>/<kind>"
+  // Topics are "<prefix>/<kind>"; "rt/flatslide" gives ROS 2's names (its
+  // tools list "rt/a/b" as the topic /a/b).
+  std::string topic_prefix = "flatslide";
+  // true: every endpoint announces its type's XTypes type object in
+  // discovery, so DDS tools that read types from discovery see ours
+  // (docs/distributed.md "Other DDS tools"); false: names alone, smaller
+  // discovery messages. Never the XTypes type information: Cyclone DDS 0.10
+  // rejects Fast DDS 2.9's encoding of it and drops the whole endpoint.
+  bool type_object = true;
   // DDS-Security (docs/distributed.md "Secured DDS"): "off"; "auth"
   // (PKI-DH authentication under the lab's CA); "access" (plus the signed
   // governance and each role's permissions: who may publish what);
