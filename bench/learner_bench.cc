@@ -171,8 +171,7 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
   const double plan_us = plan_drag_us(env, app);
-  const double lookahead_ms =
-      lookahead_act_ms(env, obs, oc, lookahead, oc.lookahead_depth, oc.lookahead_rollout, app);
+  const double lookahead_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, 0, app);
   const double depth2_ms = lookahead_act_ms(env, obs, oc, lookahead, 2, 0, app);
   const double rollout5_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, 5, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
@@ -184,10 +183,9 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
   std::printf("drag plan (reach, table and shove guards) of one of 9 objects: %.2f us CPU\n",
               plan_us);
-  std::printf("greedy action among 9 objects with the look-ahead as configured (lookahead %d, "
-              "depth %d, rollout %d): %.1f ms CPU; %.1f ms two slides deep, %.1f ms with a "
-              "5-step rollout\n", lookahead, oc.lookahead_depth, oc.lookahead_rollout,
-              lookahead_ms, depth2_ms, rollout5_ms);
+  std::printf("greedy action among 9 objects with the look-ahead (agent.lookahead %d): %.1f ms CPU "
+              "one slide per candidate, %.1f ms two slides deep, %.1f ms with the 5-step rollout\n",
+              lookahead, lookahead_ms, depth2_ms, rollout5_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f}\n",

@@ -70,6 +70,7 @@ void read_evaluator(const YamlNode& node, EvaluatorConfig& c) {
   }
   r.read("suites_dir", c.suites_dir);
   r.read("episodes_per_suite", c.episodes_per_suite, 0, 100000);
+  r.read("rollout", c.rollout);
   r.finish();
 }
 

@@ -34,7 +34,7 @@ void dump_transport(std::ostream& o, const transport::TransportConfig& t) {
   if (!t.server.empty()) o << "\n  server: " << quoted(t.server);
   if (!t.profiles_file.empty()) o << "\n  profiles_file: " << quoted(t.profiles_file);
   o << "\n  shared_memory: " << yes(t.shared_memory) << "\n  topic_prefix: " << quoted(t.topic_prefix)
-    << "\n  security: " << t.security;
+    << "\n  type_object: " << yes(t.type_object) << "\n  security: " << t.security;
   if (!t.security_dir.empty()) o << "\n  security_dir: " << quoted(t.security_dir);
   o << "\n";
 }
@@ -62,7 +62,7 @@ void dump_processes(std::ostream& o, const ClusterConfig& c) {
   const EvaluatorConfig& e = c.evaluator;
   o << "evaluator:\n  every_versions: " << e.every_versions << "\n  suites: " << list(e.suites, true)
     << "\n  suites_dir: " << quoted(e.suites_dir) << "\n  episodes_per_suite: "
-    << e.episodes_per_suite << "\n";
+    << e.episodes_per_suite << "\n  rollout: " << yes(e.rollout) << "\n";
 }
 
 }  // namespace

@@ -53,3 +53,4 @@ evaluator:
   suites: [r3, r6, r9, c3, c6, c9]  # names of deploy/suites/*.yaml
   suites_dir: "deploy/suites"    # relative to the repository root unless absolute
   episodes_per_suite: 20         # count, first scenes of each suite (0 = every scene)
+  rollout: false                 # bool, act with train.yaml's agent.lookahead_rollout too (off: about 4x the time per act; tools/evaluate uses it)

@@ -25,9 +25,15 @@ struct EvaluatorProcess {
 
   explicit EvaluatorProcess(ClusterSettings settings)
       : s(std::move(settings)), node(s.cluster.transport, who),
-        core(s.app, s.cluster.evaluator, make_configured_agent(s), s.cluster.run_dir),
+        core(s.app, s.cluster.evaluator, make_configured_agent(acting(s)), s.cluster.run_dir),
         weights(node.weights_reader()), evals(node.eval_writer()),
         heartbeat(node, "evaluator", 0, incarnation, s.cluster.status_period) {}
+
+  // The settings it acts by: without evaluator.rollout, no rollout.
+  static ClusterSettings acting(ClusterSettings settings) {
+    if (!settings.cluster.evaluator.rollout) settings.train.agent.lookahead_rollout = 0;
+    return settings;
+  }
 
   void poll() {
     protocol::WeightsPacket w;

@@ -32,6 +32,7 @@ ClusterConfig perturbed() {
   c.transport.profiles_file = "/tmp/profiles.xml";
   c.transport.shared_memory = true;  // not the default
   c.transport.topic_prefix = "t1";
+  c.transport.type_object = false;
   c.transport.security = "encrypt";
   c.transport.security_dir = "/tmp/pki";
   c.actor = {0, 16, false, 6, 2, {0.2, 0.3}, false, 5, 3};
@@ -43,7 +44,7 @@ ClusterConfig perturbed() {
   c.replay.tolerance = 999;
   c.replay.min_size_to_sample = 77;
   c.learner = {0, 64, 10, 100, 2000, false, false, 3, 40};
-  c.evaluator = {7, {"r3", "c9"}, "/tmp/suites", 5};
+  c.evaluator = {7, {"r3", "c9"}, "/tmp/suites", 5, true};
   return c;
 }
 
@@ -60,6 +61,7 @@ TEST(ClusterConfigTest, DumpParsesBackToEveryField) {
   EXPECT_EQ(b.transport.listen_address, a.transport.listen_address);
   EXPECT_EQ(b.transport.profiles_file, a.transport.profiles_file);
   EXPECT_EQ(b.transport.shared_memory, a.transport.shared_memory);
+  EXPECT_EQ(b.transport.type_object, a.transport.type_object);
   EXPECT_EQ(b.transport.topic_prefix, a.transport.topic_prefix);
   EXPECT_EQ(b.transport.security, a.transport.security);
   EXPECT_EQ(b.transport.security_dir, a.transport.security_dir);
@@ -88,6 +90,7 @@ TEST(ClusterConfigTest, DumpParsesBackToEveryField) {
   EXPECT_EQ(b.evaluator.suites, a.evaluator.suites);
   EXPECT_EQ(b.evaluator.suites_dir, a.evaluator.suites_dir);
   EXPECT_EQ(b.evaluator.episodes_per_suite, a.evaluator.episodes_per_suite);
+  EXPECT_EQ(b.evaluator.rollout, a.evaluator.rollout);
   EXPECT_EQ(dump_cluster_config(b), dump_cluster_config(a));
 }
 

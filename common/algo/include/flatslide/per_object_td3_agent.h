@@ -147,8 +147,11 @@ struct PerObjectTd3Config {
   // By value, the last level's V(s') becomes the discounted return of this
   // many greedy (vetoed) steps in the twin from s' plus the discounted V of
   // where they end (0 = V(s') alone). Every score stops at the episode's
-  // step limit: a state with no step left is worth 0.
-  int lookahead_rollout = 0;
+  // step limit: a state with no step left is worth 0. 5: at nine objects
+  // it turned most step-limit episodes into successes (3 did worse on c9,
+  // depth 2 worse than both; docs/learning.md), for about 4 times the
+  // one-slide look-ahead's time per act.
+  int lookahead_rollout = 5;
   double lookahead_discount = 0.95;  // per step; train settings set it to replay.gamma
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
