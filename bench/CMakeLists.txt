@@ -29,7 +29,7 @@ endif()
 
 if(TARGET flatslide_transport)
   add_executable(transport_bench transport_bench.cc transport_bench_core.cc
-    transport_bench_topics.cc transport_bench_proc.cc)
+    transport_bench_topics.cc transport_bench_security.cc transport_bench_proc.cc)
   target_link_libraries(transport_bench PRIVATE flatslide_cli flatslide_transport flatslide_actor
     flatslide_replay_service flatslide_weights flatslide_config flatslide_warnings)
   flatslide_help_test(transport_bench)

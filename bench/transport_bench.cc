@@ -54,6 +54,11 @@
 //       p95 of request -> valid reply taken.
 //     weights_latency_ms: a 2 MB random blob every 100 ms, one subscriber,
 //       p50 of publish -> take. checksum_ms: one fnv1a64 of 2 MB here.
+//   security: with --security LEVELS (and --security-dir, the folder of
+//     deploy/security/make_pki.sh), after the figures above, for "off"
+//     again and then each level, in one run: the actor phase, the weights
+//     phase and transitions_per_s with one role per process
+//     (transport_bench_security.cc); each process's name gives its role.
 //
 // Usage: transport_bench --help
 // Human-readable lines first; the last line is one JSON object.
@@ -62,6 +67,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "flatslide/cli.h"
@@ -88,6 +94,42 @@ void declare(cli::Parser& p, Options& o) {
   p.option("--requests", o.requests, "N", "raw sample round trips").min(1);
   p.option("--weights", o.weights, "N", "raw 2 MB weights packets at 10 Hz").min(1);
   p.option("--shared-memory", o.shared_memory, "0|1", "DDS phases also over shared memory (transport.shared_memory)");
+  p.option("--security", o.security, "L,M", "DDS-Security levels measured beside off (auth, access, encrypt)");
+  p.option("--security-dir", o.security_dir, "DIR", "deploy/security/make_pki.sh's folder for --security");
+}
+
+// One security level's figures: the actor, weights and transitions phases.
+std::string security_level(const transport::TransportConfig& base, const std::string& level, const Options& o) {
+  transport::TransportConfig c = base;
+  c.security = level;
+  c.security_dir = o.security_dir;
+  c.topic_prefix += "_" + level;
+  std::printf("-- security %s\n", level.c_str());
+  const ActorResult actor = actor_phase(c, o);
+  const WeightsResult weights = weights_phase(c, o);
+  const double tps = transitions_phase(c, o);
+  char json[512];
+  std::snprintf(json, sizeof json,
+                "\"%s\": {\"transitions_per_s\": %.0f, \"weights_latency_ms_p50\": %.3f, "
+                "\"weights_latency_ms_p99_after_first\": %.3f, \"actor_steps_per_s_inprocess\": %.2f, "
+                "\"actor_steps_per_s_dds\": %.2f, \"actor_transitions_received\": %lld}",
+                level.c_str(), tps, weights.p50, weights.p99_later, actor.inprocess.steps_per_s(),
+                actor.dds.steps_per_s(), static_cast<long long>(actor.received));
+  return json;
+}
+
+// {"off": {...}, "auth": {...}, ...} for --security, "" without it.
+std::string security_levels(const transport::TransportConfig& base, const Options& o) {
+  if (o.security.empty()) return "";
+  if (o.security_dir.empty()) throw std::runtime_error("transport_bench: --security needs --security-dir");
+  std::string json = ", \"security\": {" + security_level(base, "off", o);
+  for (const std::string& level : o.security) {
+    if (level != "auth" && level != "access" && level != "encrypt") {
+      throw std::runtime_error("transport_bench: --security level '" + level + "' is none of auth, access, encrypt");
+    }
+    json += ", " + security_level(base, level, o);
+  }
+  return json + "}";
 }
 
 double checksum_ms() {
@@ -110,6 +152,7 @@ int run(const Options& o) {
   const WeightsResult weights = weights_phase(config, o);
   const RawResult raw = raw_phase(config, o);
   const double checksum = checksum_ms();
+  const std::string security = security_levels(config, o);
   std::printf("fnv1a64 of 2 MB: %.3f ms; total %.1f s\n", checksum, seconds_since(t0));
   std::printf("{\"transitions_per_s\": %.0f, \"sample_rtt_p50_ms\": %.3f, \"sample_rtt_p95_ms\": %.3f, "
               "\"weights_latency_ms\": %.3f, \"checksum_ms\": %.3f, "
@@ -117,12 +160,12 @@ int run(const Options& o) {
               "\"actor_transitions_published\": %lld, \"actor_transitions_received\": %lld, "
               "\"weights_latency_ms_p50\": %.3f, \"weights_latency_ms_p99\": %.3f, \"weights_blob_bytes\": %zu, "
               "\"weights_subscribers\": %d, \"weights_pairs\": %lld, \"weights_latency_ms_p99_after_first\": %.3f, "
-              "\"replay_insert_per_s\": %.0f, \"replay_sample_per_s\": %.0f, \"shared_memory\": %s}\n",
+              "\"replay_insert_per_s\": %.0f, \"replay_sample_per_s\": %.0f, \"shared_memory\": %s%s}\n",
               raw.tps, raw.rtt_p50, raw.rtt_p95, raw.weights_ms, checksum, actor.inprocess.steps_per_s(),
               actor.dds.steps_per_s(), static_cast<long long>(actor.dds.steps),
               static_cast<long long>(actor.dds.transitions), static_cast<long long>(actor.received), weights.p50,
               weights.p99, weights.blob_bytes, o.subscribers, static_cast<long long>(weights.pairs), weights.p99_later,
-              replay.insert_per_s, replay.sample_per_s, o.shared_memory ? "true" : "false");
+              replay.insert_per_s, replay.sample_per_s, o.shared_memory ? "true" : "false", security.c_str());
   return 0;
 }
 

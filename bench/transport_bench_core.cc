@@ -173,7 +173,7 @@ struct InProcessActor {
 // asks for (a step count; 0 ends), answering each with its seconds.
 int dds_actor(const AppConfig& app, const TransportConfig& config, int from, int to) {
   ActorCore actor(app, bench_actor_config(), ActorModel{}, default_agent(app), /*incarnation=*/1);
-  Node node(config, "bench-actor");
+  Node node(config, "actor-bench");
   auto transitions = node.transitions_writer();
   auto episodes = node.episodes_writer();
   wait_until([&] { return transitions.matched() > 0 && episodes.matched() > 0; }, "the replay's readers");
@@ -215,7 +215,7 @@ int dds_actor(const AppConfig& app, const TransportConfig& config, int from, int
 
 // The forked replay: a ReplayService fed by the transport readers, nothing else.
 int dds_replay(const ActorModel& model, const TransportConfig& config, int from, int to) {
-  Node node(config, "bench-replay");
+  Node node(config, "replay-bench");
   auto transitions = node.transitions_reader();
   auto episodes = node.episodes_reader();
   ReplayService service(actor_replay_config(model), ReplayServiceConfig{});

@@ -26,6 +26,8 @@ struct Options {
   int replay_transitions = 200000;  // transitions inserted into the replay core
   int samples = 2000;       // 128-transition sample() calls on the replay core
   bool shared_memory = false;  // the DDS phases over shared memory + UDP, else UDP only
+  std::vector<std::string> security;  // DDS-Security levels measured after the plain run
+  std::string security_dir;           // deploy/security/make_pki.sh's folder for them
 };
 
 int64_t now_ns();                               // CLOCK_MONOTONIC, ns
@@ -70,5 +72,8 @@ struct RawResult {
   double tps = 0, rtt_p50 = 0, rtt_p95 = 0, weights_ms = 0;
 };
 RawResult raw_phase(const transport::TransportConfig& base, const Options& o);
+
+// Transitions/s with one role per process (transport_bench_security.cc).
+double transitions_phase(const transport::TransportConfig& base, const Options& o);
 
 }  // namespace flatslide::bench

@@ -26,7 +26,7 @@ namespace {
 // ---- default weights packet to several subscribers --------------------------
 
 int weights_subscriber(const TransportConfig& config, const Options& o, int index, int from, int to) {
-  Node node(config, "bench-sub" + std::to_string(index));
+  Node node(config, "actor-bench" + std::to_string(index));
   auto reader = node.weights_reader();
   wait_until([&] { return reader.matched() > 0; }, "the weights writer");
   send_i64(to, 1);
@@ -64,7 +64,7 @@ int weights_publisher(const TransportConfig& config, const Options& o, int from,
   PerObjectTd3Learner agent(PerObjectTd3Config{}, ObservationConfig{}, app.sim.workspace, app.task,
                             app.sim.primitive);
   protocol::WeightsPacket p = pack_weights(agent, 1);
-  Node node(config, "bench-weights");
+  Node node(config, "learner-bench");
   auto writer = node.weights_writer();
   wait_until([&] { return writer.matched() >= o.subscribers; }, "the weights subscribers");
   send_i64(to, static_cast<int64_t>(p.blob.size()));
