@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# Reproduces the paper's Tables 1 and 2 and Figure 4, every method on equal
+# Reproduces the paper's Tables 1 to 3 and Figure 4, every method on equal
 # terms (deploy/reproduce/reproduce.py; docs/learning.md "Reproducing the
 # paper"): trains each run with deploy/run_local.sh --actors 2 for --budget
 # minutes, scores it on its suites (100 episodes each), keeps its figures
-# in results/runs/<id>.json, and writes results/table1.md, table2.md and
-# fig4.png. Rerun the same command to continue after a stop; finished runs
-# are never repeated.
+# in results/runs/<id>.json, and writes results/table1.md, table2.md,
+# table3.md (nine-object weights through the robot bridge in the simulated
+# lab) and fig4.png. Rerun the same command to continue after a stop;
+# finished runs are never repeated.
 #
-#   deploy/reproduce.sh table1|table2|fig4|all [--budget MIN] [--seeds N]
-#                       [--seeds-small N] [--episodes N] [--max-runs N] [--only ID] [--domain N]
+#   deploy/reproduce.sh table1|table2|fig4|table3|all [--budget MIN] [--seeds N]
+#                       [--seeds-small N] [--episodes N] [--bridge-episodes N] [--max-runs N]
+#                       [--only ID] [--domain N]
 #   deploy/reproduce.sh list|report
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

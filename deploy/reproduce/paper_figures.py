@@ -1,4 +1,4 @@
-"""The paper's published figures (Tables 1 and 2), for the tables beside ours."""
+"""The paper's published figures (Tables 1 to 3), for the tables beside ours."""
 
 SUITES = ("r3", "r6", "r9", "c3", "c6", "c9")
 
@@ -25,6 +25,17 @@ TABLE2 = {
     (False, True): (42.1, 36.8, 9.5, 10.4),
     (True, False): (47.8, 42.6, 8.9, 9.7),
     (True, True): (80.4, 77.8, 6.8, 7.3),
+}
+
+# Table 3, the real system, 50 runs over random and challenging scenes of
+# nine objects: method -> (success %, actions); "ours_novel": seven of the
+# objects new.
+TABLE3 = {
+    "pdqn": (23.5, 11.9),
+    "mpdqn": (28.6, 10.8),
+    "qtd3": (29.7, 9.7),
+    "ours": (82.3, 5.6),
+    "ours_novel": (76.5, 6.3),
 }
 
 

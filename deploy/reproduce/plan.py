@@ -8,7 +8,9 @@ objects throughout. The baselines run in the paper profile; ours in both
 the paper profile and our defaults, so a reader sees what our changes buy.
 Table 2: ours at nine objects, Algorithm 1 on/off x extra reward on/off, in
 both profiles. Figure 4: the training curves of Table 1's six-object runs.
-A run shared by two of them is trained once.
+Table 3 (the paper's real robot, without one): Table 1's nine-object runs
+driven through the robot bridge in the simulated lab on r9, c9 and the
+novel-object suite n9. A run shared by two of them is trained once.
 """
 from dataclasses import dataclass
 
@@ -16,7 +18,7 @@ BASELINES = ("pdqn", "mpdqn", "qtd3", "arbitrary_td3")
 METHOD_NAMES = {"ours": "Ours", "pdqn": "P-DQN", "mpdqn": "MP-DQN", "qtd3": "Q-TD3",
                 "arbitrary_td3": "ArbitraryTD3"}
 PROFILES = ("paper", "ours")
-TABLES = ("table1", "table2", "fig4")
+TABLES = ("table1", "table2", "fig4", "table3")
 
 
 @dataclass(frozen=True)
@@ -79,6 +81,8 @@ def plan(tables, seeds=2, seeds_small=1):
         runs += table1_runs(seeds, seeds_small)
     if "fig4" in tables and "table1" not in tables:
         runs += table1_runs(seeds, seeds_small, counts=(6,))
+    if "table3" in tables and "table1" not in tables:
+        runs += table1_runs(seeds, seeds_small, counts=(9,))
     if "table2" in tables:
         runs += table2_runs(seeds)
     unique = list(dict.fromkeys(runs))

@@ -100,6 +100,54 @@ def table2(results, planned):
     return "\n".join(lines) + "\n"
 
 
+def both_suites(figures, metric):
+    """The r9 and c9 figure together (equal episodes of each)."""
+    keys = (f"{metric}_r9", f"{metric}_c9")
+    return statistics.fmean(figures[k] for k in keys) if all(k in figures for k in keys) else None
+
+
+def table3_values(runs, side, metric, suite=None):
+    """Per seed: `side`'s (bridge or evaluator) figure of Table 3."""
+    values = []
+    for r in runs:
+        t = r.get("table3", {}).get(side, {})
+        v = t.get(f"{metric}_{suite}") if suite else both_suites(t, metric)
+        if v is not None:
+            values.append(v)
+    return values
+
+
+def table3(results, planned):
+    lines = header(results, planned, "Table 3: through the robot bridge, nine objects")
+    episodes = sorted({r["table3"]["episodes"] for r in results.values() if "table3" in r})
+    lines += ["The paper's Table 3 is its real UR3; here each nine-object run of Table 1 drives "
+              "the robot bridge in the simulated lab (the rendered camera, perception, URScript "
+              "to the fake UR3, MuJoCo), and tools/evaluate acts on the same scenes from the "
+              f"simulator's state: {', '.join(map(str, episodes)) or NOT_RUN} first scenes of "
+              "r9 and c9 together, and of the novel-object suite n9. The gap (evaluator minus "
+              "bridge) is what perception costs. Cells: ours [the paper's, on its robot].", "",
+              "| method | bridge success % | evaluator success % | gap, points | bridge actions "
+              "| evaluator actions | bridge n9 success % | evaluator n9 success % |",
+              "|---|---|---|---|---|---|---|---|"]
+    labels = [("ours", "paper", "Ours (paper profile)"), ("ours", "ours", "Ours (our defaults)")]
+    labels += [(m, "paper", METHOD_NAMES[m]) for m in BASELINES]
+    for method, profile, label in labels:
+        runs = [r for r in matching(results, method=method, profile=profile, objects=9,
+                                    alg1=method == "ours", extra=True) if "table3" in r]
+        paper = paper_figures.TABLE3.get(method)
+        novel = paper_figures.TABLE3["ours_novel"] if method == "ours" else None
+        tag = lambda v, i: f" [{v[i]:g}]" if v else ""  # noqa: E731
+        bridge, evaluator = (table3_values(runs, s, "success") for s in ("bridge", "evaluator"))
+        gap = [e - b for e, b in zip(evaluator, bridge)]
+        cells = [spread(bridge) + tag(paper, 0), spread(evaluator), spread(gap),
+                 spread(table3_values(runs, "bridge", "actions")) + tag(paper, 1),
+                 spread(table3_values(runs, "evaluator", "actions")),
+                 spread(table3_values(runs, "bridge", "success", "n9")) + tag(novel, 0),
+                 spread(table3_values(runs, "evaluator", "success", "n9"))]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def write(results_dir, planned, tables):
     results = load_results(results_dir)
     written = []
@@ -107,6 +155,9 @@ def write(results_dir, planned, tables):
         written.append(write_text(results_dir, "table1.md", table1(results, planned) + "\n"))
     if "table2" in tables:
         written.append(write_text(results_dir, "table2.md", table2(results, planned)))
+    if "table3" in tables:
+        planned9 = [r for r in planned if r.objects == 9 and r.extra and r.alg1 == (r.method == "ours")]
+        written.append(write_text(results_dir, "table3.md", table3(results, planned9)))
     if "fig4" in tables:
         import figure  # matplotlib only where a figure is drawn
         written.append(figure.fig4(results, os.path.join(results_dir, "fig4.png")))

@@ -1,10 +1,12 @@
-"""deploy/reproduce.sh: the paper's Tables 1, 2 and Figure 4, by one command.
+"""deploy/reproduce.sh: the paper's Tables 1 to 3 and Figure 4, by one command.
 
 Trains every run the asked tables need (plan.py), one at a time with
 deploy/run_local.sh, scores each on its suites with tools/evaluate, keeps
 each finished run's figures in results/runs/<id>.json (committed: a later
 session never trains it again), and writes results/table1.md,
-results/table2.md and results/fig4.png from whatever runs are done.
+results/table2.md, results/table3.md and results/fig4.png from whatever
+runs are done. Table 3 drives each nine-object run's weights through the
+robot bridge in the simulated lab (runner.py through_bridge).
 Rerunning the command continues where it stopped (a run in progress
 resumes from its checkpoint for the rest of its budget).
 """
@@ -33,6 +35,8 @@ def parse(argv):
     p.add_argument("--seeds-small", type=int, default=1, help="seeds at three and six objects (1)")
     p.add_argument("--episodes", type=int, default=100, help="episodes per suite when scoring")
     p.add_argument("--actors", type=int, default=2, help="actor processes per run (2)")
+    p.add_argument("--bridge-episodes", type=int, default=20,
+                   help="Table 3: scenes per suite through the bridge and the evaluator (20)")
     p.add_argument("--max-runs", type=int, default=0, help="stop after training this many (0: all)")
     p.add_argument("--only", default="", help="train only the planned run of this id (see list)")
     p.add_argument("--domain", type=int, default=0,
@@ -40,8 +44,8 @@ def parse(argv):
     p.add_argument("--results", default=os.path.join(ROOT, "results"))
     p.add_argument("--work", default=os.path.join(ROOT, "runs", "reproduce"))
     a = p.parse_args(argv)
-    if a.budget <= 0 or a.seeds < 1 or a.seeds_small < 1 or a.episodes < 1:
-        p.error("--budget, --seeds, --seeds-small and --episodes must be positive")
+    if a.budget <= 0 or a.seeds < 1 or a.seeds_small < 1 or a.episodes < 1 or a.bridge_episodes < 1:
+        p.error("--budget, --seeds, --seeds-small, --episodes and --bridge-episodes must be positive")
     return a
 
 
@@ -90,7 +94,9 @@ class Progress:
 
 def list_runs(runs, runner):
     for r in runs:
-        print(f"{'done   ' if runner.done(r) else 'pending'} {r.id}")
+        state = ("done, Table 3 pending" if runner.needs_table3(r)
+                 else "done" if runner.done(r) else "pending")
+        print(f"{state:<7} {r.id}")
     done = sum(runner.done(r) for r in runs)
     print(f"{done} of {len(runs)} runs done")
 
@@ -100,7 +106,7 @@ def main(argv):
     tables = tables_of(a.what)
     runs = plan(tables, a.seeds, a.seeds_small)
     runner = Runner(ROOT, a.work, a.results, int(a.budget * 60), a.actors, a.episodes, None,
-                    a.domain)
+                    a.domain, a.bridge_episodes if "table3" in tables else 0)
     if "list" in a.what:
         return list_runs(runs, runner)
     if "report" not in a.what:
@@ -113,6 +119,9 @@ def main(argv):
         progress = Progress(runs, pending, a.budget)
         runner.progress = progress
         head = commit()
+        for run in [r for r in runs if runner.needs_table3(r) and a.only in ("", r.id)]:
+            runner.add_table3(run)
+            sys.stderr.write(f"\nreproduce: {run.id}: Table 3 added -> {runner.result_path(run)}\n")
         for i, run in enumerate(pending):
             progress.index = i
             began = time.time()

@@ -4,7 +4,9 @@ A run's folder (runs/reproduce/<id>/) holds the cluster's run directory and
 `trained_s`, the training seconds done so far, updated every few seconds:
 an interrupted run resumes from its last checkpoint for the rest of its
 budget. A finished run leaves results/runs/<id>.json (committed with the
-code, so later sessions never train it again).
+code, so later sessions never train it again). For Table 3 a nine-object
+run's weights also go through the robot bridge in the simulated lab; a run
+finished before that was asked gets it while its checkpoint is still here.
 """
 import json
 import os
@@ -17,6 +19,7 @@ from configs import write_configs
 import curves
 
 TICK_S = 5
+TABLE3_SUITES = "r9,c9,n9"
 
 
 def read_int(path, default=0):
@@ -37,9 +40,11 @@ def write_atomically(path, text):
 
 
 class Runner:
-    def __init__(self, root, work, results, budget_s, actors, episodes, progress, domain=0):
+    def __init__(self, root, work, results, budget_s, actors, episodes, progress, domain=0,
+                 bridge_episodes=0):
         self.root, self.work, self.results, self.domain = root, work, results, domain
         self.budget_s, self.actors, self.episodes = budget_s, actors, episodes
+        self.bridge_episodes = bridge_episodes  # Table 3's scenes per suite; 0: no Table 3
         self.progress = progress  # progress(run, phase, done_s, total_s)
         self.build = os.environ.get("FLATSLIDE_BUILD_DIR", os.path.join(root, "build"))
 
@@ -48,6 +53,13 @@ class Runner:
 
     def done(self, run):
         return os.path.exists(self.result_path(run))
+
+    def needs_table3(self, run):
+        """A finished nine-object run without Table 3's figures (asked for)."""
+        if not self.bridge_episodes or run.objects != 9 or not self.done(run):
+            return False
+        with open(self.result_path(run)) as f:
+            return "table3" not in json.load(f)
 
     def run_dir(self, run):
         return os.path.join(self.work, run.id)
@@ -119,7 +131,46 @@ class Runner:
             figures.update(last_json(os.path.join(run_dir, f"eval_{suite}.txt")))
         return figures
 
-    def finish(self, run, figures, commit):
+    def through_bridge(self, run):
+        """Table 3 without a robot: the run's weights driven by the robot
+        bridge in the simulated lab (rendered camera, perception, the fake
+        UR3) and by tools/evaluate on the same first scenes of r9, c9 and
+        the novel-object n9, both at once (one process each)."""
+        run_dir = self.run_dir(run)
+        checkpoint = os.path.join(run_dir, "checkpoint")
+        if not os.path.isdir(checkpoint):
+            raise RuntimeError(f"run {run.id}: Table 3 needs its checkpoint, which is gone "
+                               f"({checkpoint}); remove {self.result_path(run)} to train it again")
+        world = ["--config", os.path.join(run_dir, "config", "default.yaml")]
+        n = str(self.bridge_episodes)
+        jobs = {
+            "bridge": [os.path.join(self.build, "robot_bridge", "robot_bridge"), "--sim", "1",
+                       "--checkpoint", checkpoint, *world, "--suites", TABLE3_SUITES,
+                       "--episodes", n, "--pictures", "0",
+                       "--run-dir", os.path.join(run_dir, "table3")],
+            "evaluator": [os.path.join(self.build, "tools", "evaluate"), "--checkpoint", checkpoint,
+                          *world, "--suites", TABLE3_SUITES, "--episodes", n]}
+        procs = {}
+        for name, cmd in jobs.items():
+            out = open(os.path.join(run_dir, f"table3_{name}.txt"), "w")
+            procs[name] = subprocess.Popen(cmd, cwd=self.root, stdout=out, stderr=subprocess.STDOUT)
+        self.progress(run, "through the bridge (Table 3)", 0, 0)
+        figures = {"episodes": self.bridge_episodes}
+        for name, proc in procs.items():
+            if proc.wait() != 0:
+                raise RuntimeError(f"run {run.id}: Table 3's {name} failed "
+                                   f"(see {run_dir}/table3_{name}.txt)")
+            figures[name] = last_json(os.path.join(run_dir, f"table3_{name}.txt"))
+        return figures
+
+    def add_table3(self, run):
+        """Table 3's figures into a finished run's result."""
+        with open(self.result_path(run)) as f:
+            result = json.load(f)
+        result["table3"] = self.through_bridge(run)
+        write_atomically(self.result_path(run), json.dumps(result, indent=1) + "\n")
+
+    def finish(self, run, figures, commit, table3=None):
         run_dir = self.run_dir(run)
         counts = curves.final_counts(os.path.join(run_dir, "metrics.jsonl"))
         result = {"id": run.id, "method": run.method, "profile": run.profile,
@@ -129,12 +180,16 @@ class Runner:
                   "commit": commit, "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
                   **counts, "eval": figures,
                   "curve": curves.curve(run_dir, run.suites)}
+        if table3 is not None:
+            result["table3"] = table3
         os.makedirs(os.path.dirname(self.result_path(run)), exist_ok=True)
         write_atomically(self.result_path(run), json.dumps(result, indent=1) + "\n")
 
     def run(self, run, commit):
         self.train(run)
-        self.finish(run, self.evaluate(run), commit)
+        figures = self.evaluate(run)
+        table3 = self.through_bridge(run) if self.bridge_episodes and run.objects == 9 else None
+        self.finish(run, figures, commit, table3)
 
 
 def last_json(path):

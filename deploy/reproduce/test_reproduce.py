@@ -14,6 +14,7 @@ import configs  # noqa: E402
 import curves  # noqa: E402
 import report  # noqa: E402
 from plan import Run, plan  # noqa: E402
+from runner import Runner  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = os.path.join(ROOT, "build")
@@ -31,6 +32,12 @@ class PlanTest(unittest.TestCase):
         self.assertNotIn(Run("pdqn", "ours", 9, 1, False, True), runs)  # baselines: paper profile
         profiles = [r.profile for r in runs]
         self.assertEqual(profiles, sorted(profiles, key=("paper", "ours").index))
+
+    def test_table3_alone_needs_table1s_nine_object_runs(self):
+        runs = plan(("table3",), seeds=2, seeds_small=1)
+        self.assertEqual({r.objects for r in runs}, {9})
+        self.assertEqual(len(runs), 6 * 2)  # six methods (ours in two profiles), two seeds
+        self.assertEqual(len(plan(("table1", "table3"))), len(plan(("table1",))))
 
     def test_figure_alone_needs_the_six_object_runs(self):
         runs = plan(("fig4",), seeds=2, seeds_small=1)
@@ -99,6 +106,11 @@ class CurveTest(unittest.TestCase):
         self.assertEqual(counts["env_steps"], 150)
 
 
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
 def result(run, success, actions, curve=()):
     return {"id": run.id, "method": run.method, "profile": run.profile, "objects": run.objects,
             "seed": run.seed, "alg1": run.alg1, "extra": run.extra, "budget_min": 30,
@@ -109,31 +121,60 @@ def result(run, success, actions, curve=()):
                      f"actions_success_r{run.objects}": actions - 1}}
 
 
+class Table3RunnerTest(unittest.TestCase):
+    def test_a_finished_nine_object_run_without_table3_gets_it_from_its_checkpoint(self):
+        nine, six = Run("qtd3", "paper", 9, 1, False, True), Run("qtd3", "paper", 6, 1, False, True)
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "results", "runs"))
+            for r in (nine, six):
+                with open(os.path.join(d, "results", "runs", r.id + ".json"), "w") as f:
+                    json.dump(result(r, 50, 9.0), f)
+            runner = Runner(ROOT, os.path.join(d, "work"), os.path.join(d, "results"), 60, 2, 100,
+                            lambda *a: None, 0, bridge_episodes=20)
+            self.assertTrue(runner.needs_table3(nine))
+            self.assertFalse(runner.needs_table3(six))  # Table 3 is at nine objects
+            with self.assertRaisesRegex(RuntimeError, "needs its checkpoint, which is gone"):
+                runner.add_table3(nine)
+            without = Runner(ROOT, d, os.path.join(d, "results"), 60, 2, 100, None, 0)
+            self.assertFalse(without.needs_table3(nine))  # not asked for
+
+
 class ReportTest(unittest.TestCase):
     def test_tables_and_figure_from_finished_runs(self):
-        planned = plan(("table1", "table2", "fig4"))
+        planned = plan(("table1", "table2", "fig4", "table3"))
         curve = [{"updates": u, "env_steps": 10 * u, "minutes": u / 50, "success_r6": u / 10}
                  for u in range(0, 1001, 100)]
         done = [result(Run("ours", "paper", 9, 1, True, True), 80, 7.0),
                 result(Run("ours", "paper", 9, 2, True, True), 90, 6.0),
                 result(Run("pdqn", "paper", 6, 1, False, True), 40, 9.0, curve),
                 result(Run("ours", "ours", 6, 1, True, True), 95, 4.0, curve)]
+        for r, bridge, evaluator in ((done[0], 70, 80), (done[1], 80, 84)):
+            r["table3"] = {"episodes": 20,
+                           "bridge": {"success_r9": bridge, "success_c9": bridge - 10,
+                                      "actions_r9": 7.0, "actions_c9": 8.0, "success_n9": 60},
+                           "evaluator": {"success_r9": evaluator, "success_c9": evaluator,
+                                         "actions_r9": 6.0, "actions_c9": 7.0, "success_n9": 70}}
         with tempfile.TemporaryDirectory() as d:
             os.makedirs(os.path.join(d, "runs"))
             for r in done:
                 with open(os.path.join(d, "runs", r["id"] + ".json"), "w") as f:
                     json.dump(r, f)
-            paths = report.write(d, planned, ("table1", "table2", "fig4"))
-            t1 = open(os.path.join(d, "table1.md")).read()
-            t2 = open(os.path.join(d, "table2.md")).read()
+            paths = report.write(d, planned, ("table1", "table2", "fig4", "table3"))
+            t1, t2, t3 = (read(os.path.join(d, f"table{i}.md")) for i in (1, 2, 3))
             png = os.path.getsize(os.path.join(d, "fig4.png"))
-        self.assertEqual(len(paths), 3)
+        self.assertEqual(len(paths), 4)
         self.assertIn(f"Runs done: 4 of {len(planned)} planned", t1)
         self.assertIn("| Ours (paper profile) | - [98.8] | - [91.2] | 85.0 ±5.0 (n=2) [80.4] |", t1)
         self.assertIn("| P-DQN | - [91.2] | 40.0 [46.8] |", t1)
         self.assertIn("| paper | w/ | w/ | 85.0 ±5.0 (n=2) [80.4] | 75.0 ±5.0 (n=2) [77.8] | "
                       "6.5 ±0.5 (n=2) [6.8] | 7.5 ±0.5 (n=2) [7.3] |", t2)
         self.assertGreater(png, 10000)
+        # bridge r9+c9 65 and 75, evaluator 80 and 84: gaps 15 and 9
+        self.assertIn("| Ours (paper profile) | 70.0 ±5.0 (n=2) [82.3] | 82.0 ±2.0 (n=2) | "
+                      "12.0 ±3.0 (n=2) | 7.5 ±0.0 (n=2) [5.6] | 6.5 ±0.0 (n=2) | "
+                      "60.0 ±0.0 (n=2) [76.5] | 70.0 ±0.0 (n=2) |", t3)
+        self.assertIn("| P-DQN | - [23.5] | - | - | - [11.9] | - | - | - |", t3)
+        self.assertIn("Runs done: 2 of 12 planned", t3)
 
 
 if __name__ == "__main__":

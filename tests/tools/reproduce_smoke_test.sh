@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# deploy/reproduce.sh end to end on one short run (label "long", about 3
+# deploy/reproduce.sh end to end on short runs (label "long", about 6
 # minutes): a baseline (no demonstrations to record) trained for one
 # minute by run_local.sh, scored on 5 episodes per suite; its result file
-# and the tables name it; a second call trains nothing again.
+# and the tables name it; a second call trains nothing again. Then Table 3
+# of a one-minute nine-object baseline: its weights through the robot
+# bridge in the simulated lab and the evaluator, 2 scenes of r9, c9, n9.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d)
@@ -24,4 +26,19 @@ grep -q "Runs done: 1 of" "$tmp/results/table1.md"
 began=$(date +%s)
 FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args[@]}" 2>>"$tmp/err"
 [ $(( $(date +%s) - began )) -lt 30 ] || { echo "the finished run was trained again" >&2; exit 1; }
+
+id9=pdqn_paper_n9_noalg1_er_s1
+args9=(table3 --only "$id9" --budget 1 --episodes 3 --bridge-episodes 2 --results "$tmp/results"
+       --work "$tmp/work" --domain $((100 + $$ % 100)))
+FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args9[@]}" 2>>"$tmp/err" \
+  || { cat "$tmp/err"; exit 1; }
+/usr/bin/python3 - "$tmp/results/runs/$id9.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))["table3"]
+assert t["episodes"] == 2, t
+for side in ("bridge", "evaluator"):
+    for suite in ("r9", "c9", "n9"):
+        assert 0 <= t[side][f"success_{suite}"] <= 100 and f"actions_{suite}" in t[side], t
+PY
+grep -q "| P-DQN | [0-9]" "$tmp/results/table3.md" || { cat "$tmp/results/table3.md"; exit 1; }
 echo "reproduce_smoke_test: ok"
