@@ -2,7 +2,7 @@
 # Fuzzes every reader of outside bytes with libFuzzer (clang, AddressSanitizer,
 # UndefinedBehaviorSanitizer): the YAML configs, scene and suite files, the
 # bridge's robot config and object catalogue, the weights
-# topic's decoder, one network's weights (the checkpoints' agent/*.bin), the
+# topic's decoder, the weights files of models/, one network's weights (the checkpoints' agent/*.bin), the
 # replay snapshot reader, every DDS message as a reader receives it (CDR,
 # conversion, validate), the checkpoints' text files (curriculum state,
 # learner.txt, trainer.txt). Builds fuzz/ in build-fuzz/ (clang,
@@ -30,7 +30,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ is missing (deploy/setup.sh installs it)" >&2; exit 1; }
-harnesses=(config weights_packet network_weights replay_snapshot idl_messages checkpoint_text)
+harnesses=(config weights_packet weights_file network_weights replay_snapshot idl_messages checkpoint_text)
 [ -n "$only" ] && harnesses=("$only")
 
 # -O1 -g: the sanitizers' reports name lines; FLATSLIDE_NATIVE off: the

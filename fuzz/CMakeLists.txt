@@ -17,6 +17,7 @@ function(flatslide_fuzzer name)
 endfunction()
 flatslide_fuzzer(config LIBS flatslide_config flatslide_trainer flatslide_cluster flatslide_robot_bridge)
 flatslide_fuzzer(weights_packet LIBS flatslide_weights flatslide_config)
+flatslide_fuzzer(weights_file LIBS flatslide_weights)
 flatslide_fuzzer(network_weights LIBS flatslide_nn)
 flatslide_fuzzer(replay_snapshot LIBS flatslide_replay)
 # The DDS messages: the IDL types and the conversion are internal to

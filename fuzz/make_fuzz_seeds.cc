@@ -26,6 +26,7 @@
 #include "flatslide/replay_buffer.h"
 #include "flatslide/scene_file.h"
 #include "flatslide/weights_codec.h"
+#include "flatslide/weights_file.h"
 #include "../tests/replay/replay_test_util.h"
 #include "convert.h"
 #include "topics.h"
@@ -124,6 +125,8 @@ int main(int argc, char** argv) {
   c.td3.critic = {{8}, {8}, false};
   auto agent = make_agent(c, ObservationConfig{}, app.sim.workspace, app.task, app.sim.primitive);
   put(dir / "weights_packet" / "packed", pack_weights(*agent, 1).blob);
+  std::filesystem::create_directories(dir / "weights_file");
+  save_weights_file((dir / "weights_file" / "small.weights").string(), pack_weights(*agent, 1));
   nn::MlpSpec s;  // as network_weights_fuzz.cc's network
   s.in = 4;
   s.hidden = {8};

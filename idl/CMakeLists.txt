@@ -25,7 +25,9 @@ set_target_properties(flatslide_idl_proto PROPERTIES POSITION_INDEPENDENT_CODE O
 # registerflatslideTypes() are cut out: they cost per construction (every
 # ObjectRecord of a batch) and raced discovery once
 # (../shared/notes/fast-dds-2.9.md); the transport registers once per
-# process, before its first participant (participant.cc).
+# process, before its first participant (participant.cc). fastcdr/Cdr.h
+# goes before the type object header: after fastrtps/types/TypesBase.h,
+# clang's C++20 reversed operator== makes Cdr.h's comparisons ambiguous.
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
@@ -43,6 +45,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E make_directory ${flatslide_dds_gen}
   COMMAND ${FASTDDSGEN} -replace -typeobject -d ${flatslide_dds_gen} ${CMAKE_CURRENT_SOURCE_DIR}/flatslide.idl
   COMMAND ${SED} -i -e "/^ *registerflatslideTypes();$/d" ${flatslide_dds_gen}/flatslide.cxx
+  COMMAND ${SED} -i -e "/^#include \"flatslideTypeObject.h\"$/i #include <fastcdr/Cdr.h>"
+          ${flatslide_dds_gen}/flatslide.cxx ${flatslide_dds_gen}/flatslideTypeObject.cxx
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flatslide.idl
   COMMENT "fastddsgen -typeobject flatslide.idl"
   VERBATIM)

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "flatslide/agent.h"
@@ -77,6 +79,29 @@ TEST(WeightsFileTest, ADamagedFileIsRefusedWithWhatIsWrong) {
   auto wider = make_agent(AgentConfig{}, ObservationConfig{}, AppConfig{}.sim.workspace,
                           AppConfig{}.task, AppConfig{}.sim.primitive);
   EXPECT_THROW(unpack_weights(load_weights_file(path), *wider), std::exception);
+}
+
+TEST(WeightsFileTest, TheHeadersByteCountMustMatchWhatFollows) {
+  std::ostringstream file;
+  const std::string path = temp_file("c.weights");
+  save_weights_file(path, pack_weights(*agent(1), 1));
+  file << std::ifstream(path, std::ios::binary).rdbuf();
+  const std::string good = file.str();
+  const auto error_in = [](const std::string& text) {
+    std::istringstream in(text);
+    try {
+      read_weights_file(in, "mem");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_in(good), "");
+  EXPECT_NE(error_in(good + "x").find("mem: bytes after the blob"), std::string::npos);
+  // 60 MiB claimed, a few bytes there: refused before the blob is allocated
+  const std::string huge = "FSWEIGHTS 1\nversion 1\nlearner_updates 0\narchitecture a\nchecksum 0\n"
+                           "bytes 62914560\nabc";
+  EXPECT_NE(error_in(huge).find("mem: the blob is cut short"), std::string::npos) << error_in(huge);
 }
 
 }  // namespace

@@ -12,6 +12,9 @@
 #include <set>
 #include <stdexcept>
 
+// fastcdr before the type objects' headers (idl/CMakeLists.txt says why)
+#include <fastcdr/Cdr.h>
+
 #include "flatslide/idl/flatslideTypeObject.h"
 #include "net_address.h"
 

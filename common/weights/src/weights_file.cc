@@ -26,8 +26,12 @@ void save_weights_file(const std::string& path, const protocol::WeightsPacket& p
 
 protocol::WeightsPacket load_weights_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  return read_weights_file(in, path);
+}
+
+protocol::WeightsPacket read_weights_file(std::istream& in, const std::string& path) {
   const auto fail = [&](const std::string& what) { throw std::runtime_error(path + ": " + what); };
-  if (!in) fail("cannot read");
   std::string key;
   int version = 0;
   if (!(in >> key >> version) || key != kMagic || version != kVersion) {
@@ -46,9 +50,15 @@ protocol::WeightsPacket load_weights_file(const std::string& path) {
   read("checksum", p.checksum);
   read("bytes", bytes);
   if (in.get() != '\n' || bytes > protocol::kMaxWeightsBytes) fail("bad blob size " + std::to_string(bytes));
+  // The header's count against what the file holds, before allocating it.
+  const std::streampos blob_at = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - blob_at;
+  in.seekg(blob_at);
+  if (left < static_cast<std::streamoff>(bytes)) fail("the blob is cut short");
+  if (left > static_cast<std::streamoff>(bytes)) fail("bytes after the blob");
   p.blob.resize(bytes);
   if (!in.read(p.blob.data(), static_cast<std::streamsize>(bytes))) fail("the blob is cut short");
-  if (in.peek() != std::char_traits<char>::eof()) fail("bytes after the blob");
   if (std::string e = protocol::validate(p); !e.empty()) fail(e);
   return p;
 }

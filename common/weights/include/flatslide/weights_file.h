@@ -6,6 +6,7 @@
 // then the N bytes of the blob (weights_codec.h).
 #pragma once
 
+#include <istream>
 #include <string>
 
 #include "flatslide/protocol.h"
@@ -18,5 +19,7 @@ void save_weights_file(const std::string& path, const protocol::WeightsPacket& p
 // a bad header, a cut blob, a packet that fails protocol::validate (its
 // checksum included). unpack_weights then checks it against an agent.
 protocol::WeightsPacket load_weights_file(const std::string& path);
+// The same from a seekable stream; errors name `name` (the fuzz harness).
+protocol::WeightsPacket read_weights_file(std::istream& in, const std::string& name);
 
 }  // namespace flatslide
