@@ -152,8 +152,9 @@ class Runner:
                           *world, "--suites", TABLE3_SUITES, "--episodes", n]}
         procs = {}
         for name, cmd in jobs.items():
-            out = open(os.path.join(run_dir, f"table3_{name}.txt"), "w")
-            procs[name] = subprocess.Popen(cmd, cwd=self.root, stdout=out, stderr=subprocess.STDOUT)
+            with open(os.path.join(run_dir, f"table3_{name}.txt"), "w") as out:
+                procs[name] = subprocess.Popen(cmd, cwd=self.root, stdout=out,
+                                               stderr=subprocess.STDOUT)
         self.progress(run, "through the bridge (Table 3)", 0, 0)
         figures = {"episodes": self.bridge_episodes}
         for name, proc in procs.items():
