@@ -5,6 +5,7 @@
 // transport_bench.cc prints the JSON line.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -72,6 +73,14 @@ struct RawResult {
   double tps = 0, rtt_p50 = 0, rtt_p95 = 0, weights_ms = 0;
 };
 RawResult raw_phase(const transport::TransportConfig& base, const Options& o);
+
+// Takes batches from `r` until `expected` transitions arrived or none for
+// `idle`: how many, and now_ns() at the last take (0: none).
+struct TakenTransitions {
+  int64_t transitions = 0, last_ns = 0;
+};
+TakenTransitions take_transitions(transport::Reader<protocol::TransitionBatch>& r, int64_t expected,
+                                  std::chrono::seconds idle);
 
 // Transitions/s with one role per process (transport_bench_security.cc).
 double transitions_phase(const transport::TransportConfig& base, const Options& o);

@@ -43,19 +43,8 @@ int transitions_reader(const TransportConfig& config, const Options& o, int from
   wait_until([&] { return reader.matched() > 0; }, "the actor's writer");
   send_i64(to, 1);
   recv_i64(from);  // go
-  protocol::TransitionBatch b;
-  int64_t received = 0, last = 0;
-  auto idle_since = Clock::now();
-  while (Clock::now() - idle_since < std::chrono::seconds(3) && received < 32LL * o.batches) {
-    if (reader.take(b)) {
-      received += static_cast<int64_t>(b.transitions.size());
-      last = now_ns();
-      idle_since = Clock::now();
-    } else {
-      reader.wait(std::chrono::milliseconds(20));
-    }
-  }
-  send_doubles(to, {double(received), double(last)});
+  const TakenTransitions got = take_transitions(reader, 32LL * o.batches, std::chrono::seconds(3));
+  send_doubles(to, {double(got.transitions), double(got.last_ns)});
   return 0;
 }
 

@@ -87,6 +87,23 @@ int weights_publisher(const TransportConfig& config, const Options& o, int from,
 
 }  // namespace
 
+TakenTransitions take_transitions(Reader<protocol::TransitionBatch>& r, int64_t expected,
+                                  std::chrono::seconds idle) {
+  TakenTransitions got;
+  protocol::TransitionBatch b;
+  auto idle_since = Clock::now();
+  while (Clock::now() - idle_since < idle && got.transitions < expected) {
+    if (r.take(b)) {
+      got.transitions += static_cast<int64_t>(b.transitions.size());
+      got.last_ns = now_ns();
+      idle_since = Clock::now();
+    } else {
+      r.wait(std::chrono::milliseconds(20));
+    }
+  }
+  return got;
+}
+
 WeightsResult weights_phase(const TransportConfig& base, const Options& o) {
   const TransportConfig config = phase_config(base, "weights");
   std::vector<Proc> subs;
@@ -184,19 +201,9 @@ int raw_child(const TransportConfig& config, const Options& o, int from_parent, 
 
 double raw_transitions(Reader<protocol::TransitionBatch>& r, const Options& o, int from_child, int64_t& received) {
   const int64_t start = recv_i64(from_child);
-  protocol::TransitionBatch b;
-  int64_t last = start;
-  received = 0;
-  auto idle_since = Clock::now();
-  while (Clock::now() - idle_since < std::chrono::seconds(2) && received < 32LL * o.batches) {
-    if (r.take(b)) {
-      received += static_cast<int64_t>(b.transitions.size());
-      last = now_ns();
-      idle_since = Clock::now();
-    } else {
-      r.wait(std::chrono::milliseconds(20));
-    }
-  }
+  const TakenTransitions got = take_transitions(r, 32LL * o.batches, std::chrono::seconds(2));
+  received = got.transitions;
+  const int64_t last = got.last_ns != 0 ? got.last_ns : start;
   return static_cast<double>(received) / (1e-9 * static_cast<double>(last - start));
 }
 
