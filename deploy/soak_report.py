@@ -3,7 +3,9 @@
 RUN_DIR/soak/rss.tsv: "unix_s name pid rss_kB" every 5 s per process;
 RUN_DIR/soak/status.jsonl: every heartbeat (monitor --status-log);
 RUN_DIR/logs/*.log: the actors' and the replay's closing counts.
-Targets (issue 24): memory growth under 5% over the second half, nothing
+Memory growth over the second half is read from the least-squares line
+through its samples (trend_growth_pct). Targets (issue 24): memory growth
+under 5% over the second half, nothing
 lost on the reliable path, no stall over 5 s.
 """
 import argparse
@@ -12,6 +14,25 @@ import json
 import os
 import re
 import sys
+
+
+def trend_growth_pct(points, start):
+    """Growth (%) from `start` to the last sample along the least-squares
+    line through the samples from `start` on: a leak shows as its slope,
+    while the allocator's swings (tens of MB either way within seconds) do
+    not decide the figure as the two end samples alone would."""
+    half = [(t, kb) for t, kb in points if t >= start]
+    if len(half) < 2:
+        return 0.0
+    n = len(half)
+    mt = sum(t for t, _ in half) / n
+    mk = sum(kb for _, kb in half) / n
+    var = sum((t - mt) ** 2 for t, _ in half)
+    if var == 0:
+        return 0.0
+    slope = sum((t - mt) * (kb - mk) for t, kb in half) / var  # kB/s
+    at_start = mk + slope * (start - mt)
+    return 100.0 * slope * (half[-1][0] - start) / at_start if at_start > 0 else 0.0
 
 
 def rss_figures(path):
@@ -25,8 +46,7 @@ def rss_figures(path):
     for name, points in sorted(series.items()):
         points.sort()
         t0, t1 = points[0][0], points[-1][0]
-        half = [kb for t, kb in points if t >= (t0 + t1) / 2]
-        growth = 100.0 * (half[-1] - half[0]) / half[0] if half and half[0] else 0.0
+        growth = trend_growth_pct(points, (t0 + t1) / 2)
         out[name] = {"peak_rss_mb": round(max(kb for _, kb in points) / 1024, 1),
                      "second_half_growth_pct": round(growth, 2)}
     return out

@@ -1,6 +1,7 @@
 """deploy/soak_report.py on a hand-made run directory (ctest soak_report_test)."""
 import json
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -18,6 +19,11 @@ class SoakReportTest(unittest.TestCase):
                 for t, kb in ((0, 1000), (50, 2000), (100, 2100)):  # second half 2000 -> 2100
                     f.write(f"{t} learner 11 {kb}\n")
                 f.write("0 actor0 12 500\n100 actor0 12 500\n")
+                # Swings with no trend: the end samples alone would say +100%.
+                rng = random.Random(5)
+                swings = [1000] + [rng.randint(1000, 2000) for _ in range(99)] + [2000]
+                for t, kb in enumerate(swings):
+                    f.write(f"{t} evaluator 13 {kb}\n")
             rows = [(0, "learner", 0, 0), (1, "learner", 0, 0), (2, "learner", 0, 10),
                     (3, "learner", 0, 20), (9, "learner", 0, 20), (10, "learner", 0, 30),
                     (0, "actor", 0, 1), (1, "actor", 0, 2), (4, "actor", 0, 3)]
@@ -38,6 +44,7 @@ class SoakReportTest(unittest.TestCase):
                                   "--actors", "1"], capture_output=True, text=True, check=True)
         r = json.loads(out.stdout.strip().splitlines()[-1])
         self.assertEqual(r["memory"]["learner"], {"peak_rss_mb": 2.1, "second_half_growth_pct": 5.0})
+        self.assertLess(abs(r["memory"]["evaluator"]["second_half_growth_pct"]), 10.0)
         self.assertEqual(r["learner_longest_stall_s"], 7.0)  # 20 from t=3 to 30 at t=10
         self.assertEqual(r["actor_longest_stall_s"], 3.0)
         self.assertEqual(r["restarts"]["actor0"], 1)

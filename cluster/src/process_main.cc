@@ -1,9 +1,26 @@
 #include "flatslide/process_main.h"
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 
 namespace flatslide {
+
+namespace {
+// Every slide builds and frees large MuJoCo models and data, of sizes
+// that change with the object count. glibc's default raises its mmap
+// threshold after the first such free, so these blocks move to the heap and
+// fragment it: resident memory creeps up for minutes (85 to 130 MB over an
+// evaluation of mixed-size episodes). A fixed threshold (which also fixes
+// the trim threshold at its default) kept the same evaluation at 49-70 MB in
+// the same time; 8 MiB, because at 1 MiB the page faults of fresh mappings
+// cost 20% more time.
+void bound_heap_fragmentation() {
+  constexpr int kMmapThreshold = 8 << 20;  // bytes
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+}
+}  // namespace
 
 ClusterSettings load_process_settings(const ProcessArgs& a) {
   ClusterSettings s = load_cluster_settings(a.config, a.train_config, a.cluster_config);
@@ -22,6 +39,7 @@ int process_main(const char* name, int argc, char** argv, const char* descriptio
     return 0;
   }
   try {
+    bound_heap_fragmentation();
     install_stop_handlers();
     return run(a, load_process_settings(a));
   } catch (const std::exception& e) {

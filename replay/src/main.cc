@@ -37,6 +37,7 @@ struct ReplayProcess {
   uint64_t requests_served = 0, last_command = 0;
   uint64_t bad_transitions = 0, bad_requests = 0, bad_commands = 0;  // rejections logged
   bool failed = false;  // stopping for an error: the exit status says so
+  bool announced_accepting = true;  // what the last status told the actors
 
   explicit ReplayProcess(ClusterSettings settings)
       : s(std::move(settings)), snapshot_dir(std::filesystem::path(s.cluster.run_dir) / "replay"),
@@ -179,10 +180,16 @@ struct ReplayProcess {
     return busy;
   }
 
+  // A change of accepting() is sent at once, not a period later: paused
+  // actors resume as soon as the queue has room. Waiting for the period let
+  // every actor run for up to a period, overfill the queue and then wait
+  // 5-8 s for it to drain (8 actors on 2 cores).
   void beat() {
-    if (!heartbeat.due()) return;
+    const bool accepting = service.accepting();
+    if (!heartbeat.due() && accepting == announced_accepting) return;
+    announced_accepting = accepting;
     const auto f = service.figures();
-    heartbeat.send({{"accepting", service.accepting() ? 1.0 : 0.0},
+    heartbeat.send({{"accepting", accepting ? 1.0 : 0.0},
                     {"train_size", double(f.train_size)},
                     {"demo_size", double(f.demo_size)},
                     {"train_bytes", double(f.train_bytes)},
@@ -194,7 +201,7 @@ struct ReplayProcess {
                     {"rejected_transitions", double(f.rejected_transitions)},
                     {"rejected_messages", double(transitions.rejected() + requests.rejected())},
                     {"requests", double(requests_served)}},
-                   !service.accepting() ? "pending queue full: actors asked to wait"
+                   !accepting ? "pending queue full: actors asked to wait"
                    : demos ? "recording demonstrations" : "");
   }
 
