@@ -2,33 +2,47 @@
 # A long run that looks for leaks, stalls and losses (issue 24's soak):
 # deploy/run_local.sh with --actors N for --minutes M in RUN_DIR (default
 # runs/soak, fresh), sampling every process's resident memory (/proc) every
-# 5 s and logging every heartbeat (monitor --status-log). At the end the
+# 5 s and logging every heartbeat (monitor --status-log). The replay's
+# buffers hold at most --capacity transitions each (train.yaml's
+# replay.capacity_transitions; default 8000, which both buffers reach in
+# the first half at 8 actors), so the second half runs in the steady
+# state of evictions that a long training run lives in; 0 keeps
+# train.yaml's 200000, which a 30-minute soak does not fill. At the end the
 # last line is JSON (deploy/soak_report.py): per process its peak resident
 # memory and its growth over the run's second half, the longest stall of
 # the learner's updates and of each actor's steps, transitions published
 # (actors) and received (replay) with lost and duplicated batches, restarts.
-#   deploy/soak.sh [--actors 8] [--minutes 30] [--run-dir runs/soak] [--domain N]
+#   deploy/soak.sh [--actors 8] [--minutes 30] [--run-dir runs/soak] [--capacity 8000]
+#                  [--domain N]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 build_dir=${FLATSLIDE_BUILD_DIR:-$root/build}
-actors=8 minutes=30 run_dir=runs/soak domain=()
+actors=8 minutes=30 run_dir=runs/soak capacity=8000 domain=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --actors) actors=$2; shift 2 ;;
     --minutes) minutes=$2; shift 2 ;;
     --run-dir) run_dir=$2; shift 2 ;;
+    --capacity) capacity=$2; shift 2 ;;
     --domain) domain=(--domain "$2"); shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "soak.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "$actors" =~ ^[0-9]+$ && "$minutes" =~ ^[0-9]+$ && "$minutes" -gt 0 ]] \
-  || { echo "soak.sh: --actors and --minutes need numbers" >&2; exit 2; }
+[[ "$actors" =~ ^[0-9]+$ && "$minutes" =~ ^[0-9]+$ && "$minutes" -gt 0 && "$capacity" =~ ^[0-9]+$ ]] \
+  || { echo "soak.sh: --actors, --minutes and --capacity need numbers" >&2; exit 2; }
 cd "$root"
 [ -e "$run_dir" ] && { echo "soak.sh: $run_dir exists; give a fresh --run-dir" >&2; exit 2; }
 "$here/setup.sh" >/dev/null
 mkdir -p "$run_dir/soak"
+train=()
+if [ "$capacity" -gt 0 ]; then
+  sed "s/^\(  capacity_transitions:\) *[0-9]*/\1 $capacity/" deploy/config/train.yaml >"$run_dir/soak/train.yaml"
+  grep -q "^  capacity_transitions: $capacity\b" "$run_dir/soak/train.yaml" \
+    || { echo "soak.sh: no replay.capacity_transitions in deploy/config/train.yaml" >&2; exit 1; }
+  train=(--train-config "$run_dir/soak/train.yaml")
+fi
 
 # Resident memory of the run's processes (their command lines name run_dir).
 sample_rss() {
@@ -53,7 +67,7 @@ sampler=$!
 status=$!
 trap 'kill "$sampler" "$status" 2>/dev/null || true' EXIT
 "$here/run_local.sh" --actors "$actors" --run-dir "$run_dir" --duration $((minutes * 60)) --no-build \
-  "${domain[@]}"
+  "${train[@]}" "${domain[@]}"
 kill "$sampler" "$status" 2>/dev/null || true
 wait "$sampler" "$status" 2>/dev/null || true
 /usr/bin/python3 "$here/soak_report.py" "$run_dir" --actors "$actors"

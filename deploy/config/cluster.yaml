@@ -22,7 +22,7 @@ transport:                       # Fast DDS 2.9; QoS profiles in deploy/dds/prof
   # security_dir: "runs/security"  # auth/access/encrypt: the folder of deploy/security/make_pki.sh
 
 actor:
-  publish_every_transitions: 32  # count, a batch leaves when this full or at an episode end
+  publish_every_transitions: 8   # count, a batch leaves when this full or at an episode end (small: a rate-limited replay pauses actors in short steps)
   objects: 9                     # count, objects per scene when algorithm1 is off
   targets: 3                     # count, targets per scene when algorithm1 is off
   explore: {epsilon: 0.1, delta: 0.1}  # when algorithm1 is off: random-object probability, noise std

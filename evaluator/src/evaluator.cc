@@ -38,6 +38,8 @@ struct EvaluatorCore::Impl {
   std::size_t next_suite = 0;
   std::size_t next_scene = 0;      // of the suite under way
   EpisodeTally tally;              // of its episodes so far
+  AgentEpisode episode;            // scene next_scene's, while in_episode
+  bool in_episode = false;
   uint64_t last_done = 0;
   std::optional<protocol::WeightsPacket> waiting;  // due, arrived mid-round
 
@@ -53,6 +55,7 @@ struct EvaluatorCore::Impl {
     next_suite = 0;
     next_scene = 0;
     tally = {};
+    in_episode = false;
     return true;
   }
 
@@ -104,8 +107,12 @@ std::optional<protocol::EvalReport> EvaluatorCore::run_next() {
   if (s.round_version == 0) return std::nullopt;
   const Suite& suite = s.suites[s.next_suite];
   if (s.next_scene < suite.scenes.size()) {  // a suite of no scenes reports at once
-    run_agent_episode(s.env, *s.agent, suite.scenes[s.next_scene], s.app.seed + s.next_scene,
-                      s.tally);
+    if (!s.in_episode) {
+      s.episode.start(s.env, suite.scenes[s.next_scene], s.app.seed + s.next_scene);
+      s.in_episode = true;
+    }
+    if (!s.episode.step(s.env, *s.agent, s.tally)) return std::nullopt;
+    s.in_episode = false;
     ++s.next_scene;
   }
   if (s.next_scene < suite.scenes.size()) return std::nullopt;

@@ -34,7 +34,7 @@ namespace flatslide {
 
 struct ActorConfig {
   uint32_t id = 0;                     // actor i seeds from AppConfig::seed + i
-  int publish_every_transitions = 32;  // a batch leaves when this full or at an episode end
+  int publish_every_transitions = 8;  // a batch leaves when this full or at an episode end (cluster.yaml says why 8)
   bool curriculum = true;              // Algorithm 1 decides the episodes
   int objects = 9;                     // without the curriculum: objects per scene
   int targets = 3;                     //   and targets

@@ -92,16 +92,31 @@ EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<S
 
 void run_agent_episode(SlideEnv& env, Agent& agent, const Scene& scene, uint64_t seed,
                        EpisodeTally& t) {
-  env.reset(scene);
-  std::mt19937_64 rng(seed);
-  int slid = -1;
-  StepResult last;
-  while (!env.done()) {
-    const AgentAction action = agent.act(env, Exploration{}, rng);
-    slid = action.press ? -1 : action.slide.object;
-    last = step_env(env, action);
+  AgentEpisode episode;
+  episode.start(env, scene, seed);
+  while (!episode.step(env, agent, t)) {
   }
-  tally_episode(t, env, slid, last);
+}
+
+void AgentEpisode::start(SlideEnv& env, const Scene& scene, uint64_t seed) {
+  env.reset(scene);
+  rng_.seed(seed);
+  slid_ = -1;
+  last_ = StepResult{};
+  tallied_ = false;
+}
+
+bool AgentEpisode::step(SlideEnv& env, Agent& agent, EpisodeTally& t) {
+  if (tallied_) return true;
+  if (!env.done()) {
+    const AgentAction action = agent.act(env, Exploration{}, rng_);
+    slid_ = action.press ? -1 : action.slide.object;
+    last_ = step_env(env, action);
+  }
+  if (!env.done()) return false;
+  tally_episode(t, env, slid_, last_);
+  tallied_ = true;
+  return true;
 }
 
 AgentAction PerObjectTd3Learner::act(const SlideEnv& env, const Exploration& explore,

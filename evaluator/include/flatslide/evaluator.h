@@ -52,9 +52,11 @@ class EvaluatorCore {
   // the newest such packet is kept): a slow evaluator skips versions
   // rather than never finishing a round.
   bool offer(const protocol::WeightsPacket& packet, std::string* error);
-  // Runs the next episode of the current round; the suite's report when that
-  // episode ends a suite, nothing otherwise (and nothing when idle). Scene i
-  // of a suite is seeded as run_agent_episodes seeds it.
+  // Runs the next action of the current round's episode (one call per
+  // action, so the process's heartbeat keeps beating through a long
+  // episode); the suite's report when that action ends a suite, nothing
+  // otherwise (and nothing when idle). Scene i of a suite is seeded as
+  // run_agent_episodes seeds it, and its figures are the same.
   std::optional<protocol::EvalReport> run_next();
   bool busy() const;
   uint64_t last_evaluated_version() const;

@@ -126,4 +126,21 @@ EpisodeTally run_agent_episodes(SlideEnv& env, Agent& agent, const std::vector<S
 void run_agent_episode(SlideEnv& env, Agent& agent, const Scene& scene, uint64_t seed,
                        EpisodeTally& t);
 
+// The same episode one action at a time, for a caller with other work
+// between actions (a process's heartbeat): start(), then step() until it
+// returns true. Steps as run_agent_episode does, action for action.
+class AgentEpisode {
+ public:
+  void start(SlideEnv& env, const Scene& scene, uint64_t seed);
+  // One action unless the episode has ended; true once it has (it is then
+  // added to `t`, once).
+  bool step(SlideEnv& env, Agent& agent, EpisodeTally& t);
+
+ private:
+  std::mt19937_64 rng_;
+  int slid_ = -1;
+  StepResult last_;
+  bool tallied_ = false;
+};
+
 }  // namespace flatslide
