@@ -54,10 +54,12 @@ def rss_figures(path):
 
 def progress_stalls(path):
     """Longest time (s) between two changes of each process's progress
-    counter (learner 'updates', actors 'env_steps'), from its first change
-    on (the learner waits for the replay's first batch before that), at the
-    heartbeat period's resolution; restarts as new incarnations."""
-    key = {"learner": "updates", "actor": "env_steps"}
+    counter (learner 'updates'; actors 'env_steps' plus 'expert_steps', the
+    expert's actions on the way to a demonstration-state start), from its
+    first change on (the learner waits for the replay's first batch before
+    that), at the heartbeat period's resolution; restarts as new
+    incarnations."""
+    key = {"learner": ("updates",), "actor": ("env_steps", "expert_steps")}
     last = {}  # name -> (t of the last change, value)
     stall = collections.defaultdict(float)
     incarnations = collections.defaultdict(set)
@@ -69,10 +71,10 @@ def progress_stalls(path):
                 continue
             name = f"{r['process']}{r['id']}"
             incarnations[name].add(r["incarnation"])
-            counter = key.get(r["process"])
-            value = r["values"].get(counter) if counter else None
-            if value is None:
+            counters = key.get(r["process"], ())
+            if not counters or counters[0] not in r["values"]:
                 continue
+            value = sum(r["values"].get(c, 0) for c in counters)
             if name not in last:
                 last[name] = (None, value)
             elif value != last[name][1]:

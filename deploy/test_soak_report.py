@@ -26,12 +26,18 @@ class SoakReportTest(unittest.TestCase):
                     f.write(f"{t} evaluator 13 {kb}\n")
             rows = [(0, "learner", 0, 0), (1, "learner", 0, 0), (2, "learner", 0, 10),
                     (3, "learner", 0, 20), (9, "learner", 0, 20), (10, "learner", 0, 30),
-                    (0, "actor", 0, 1), (1, "actor", 0, 2), (4, "actor", 0, 3)]
+                    (0, "actor", 0, 1), (1, "actor", 0, 2), (4, "actor", 0, 3),
+                    (0, "actor", 1, 4), (1, "actor", 1, 5), (2, "actor", 1, 5), (3, "actor", 1, 5),
+                    (4, "actor", 1, 5), (5, "actor", 1, 5), (6, "actor", 1, 6)]
+            # actor1's expert steps (t: count): its env steps alone would stall 5 s
+            expert = {2: 1, 3: 2, 4: 3, 5: 4, 6: 4}
             with open(os.path.join(d, "soak", "status.jsonl"), "w") as f:
                 for t, proc, i, v in rows:
-                    key = "updates" if proc == "learner" else "env_steps"
+                    values = {"updates": v} if proc == "learner" else {"env_steps": v}
+                    if proc == "actor" and i == 1:
+                        values["expert_steps"] = expert.get(t, 0)
                     f.write(json.dumps({"t": t, "process": proc, "id": i, "incarnation": "7",
-                                        "uptime_s": t, "values": {key: v}}) + "\n")
+                                        "uptime_s": t, "values": values}) + "\n")
                 f.write(json.dumps({"t": 11, "process": "actor", "id": 0, "incarnation": "8",
                                     "uptime_s": 0, "values": {"env_steps": 3}}) + "\n")
                 f.write('{"t": 12, "proc')  # cut by the stop
@@ -46,6 +52,7 @@ class SoakReportTest(unittest.TestCase):
         self.assertEqual(r["memory"]["learner"], {"peak_rss_mb": 2.1, "second_half_growth_pct": 5.0})
         self.assertLess(abs(r["memory"]["evaluator"]["second_half_growth_pct"]), 10.0)
         self.assertEqual(r["learner_longest_stall_s"], 7.0)  # 20 from t=3 to 30 at t=10
+        # actor0: 3 s from t=1 to 4; actor1 moves every second with its expert steps
         self.assertEqual(r["actor_longest_stall_s"], 3.0)
         self.assertEqual(r["restarts"]["actor0"], 1)
         self.assertEqual(r["transitions"], {"published": 40, "received": 38, "lost_batches": 1,

@@ -47,11 +47,14 @@ struct ActorCore::Impl {
   CurriculumController curriculum;
   bool in_episode = false;
   EpisodePlan plan;
+  Scene scene;               // this episode's
+  DemonstrationRun demo;     // the expert's run to a demonstration state...
+  bool in_demo = false;      // ... while it is under way
   bool demo_start = false;
   bool greedy = false;  // this episode acts without exploration
   double episode_return = 0;
   uint64_t weights_version = 0, curriculum_version = 0;
-  int64_t env_steps = 0, episodes = 0, demo_starts = 0;
+  int64_t env_steps = 0, episodes = 0, demo_starts = 0, expert_steps = 0;
   uint64_t next_sequence = 0;
   std::vector<Transition> filling;
   std::deque<protocol::TransitionBatch> batches;
@@ -78,25 +81,43 @@ struct ActorCore::Impl {
   }
 
   void begin_episode();
+  void step_demonstration();
+  void start_episode(const std::optional<DemoStart>& start);
   void finish_episode();
   void flush_batch();
 };
 
+// Draws the episode's plan and scene; a demonstration-state start first
+// runs the expert (step_demonstration), one action per ActorCore::step.
 void ActorCore::Impl::begin_episode() {
   plan = config.curriculum ? curriculum.plan_episode()
                            : EpisodePlan{config.objects, config.targets, false};
   const uint64_t episode_seed = derive_seed(seed, static_cast<uint64_t>(episodes));
-  const Scene scene = random_scene(app.table, app.sim.workspace, app.scenes, plan.objects,
-                                   plan.targets, episode_seed);
-  demo_start = false;
+  scene = random_scene(app.table, app.sim.workspace, app.scenes, plan.objects, plan.targets,
+                       episode_seed);
   if (plan.demo_start && config.demo_starts) {
-    if (auto start = demonstration_start(env, expert, scene, episode_seed, config.demo_max_back)) {
-      env.reset(start->state);
-      demo_start = true;
-      ++demo_starts;
-    }
+    demo.begin(env, expert, scene, episode_seed, config.demo_max_back);
+    in_demo = true;
+    return;
   }
-  if (!demo_start) env.reset(scene);
+  start_episode(std::nullopt);
+}
+
+void ActorCore::Impl::step_demonstration() {
+  ++expert_steps;
+  if (!demo.step(env, expert)) return;
+  in_demo = false;
+  start_episode(demo.result(env));
+}
+
+void ActorCore::Impl::start_episode(const std::optional<DemoStart>& start) {
+  demo_start = start.has_value();
+  if (demo_start) {
+    env.reset(start->state);
+    ++demo_starts;
+  } else {
+    env.reset(scene);
+  }
   greedy = config.curriculum && config.greedy_every > 0 && !demo_start && weights_version > 0 &&
            episodes % config.greedy_every == 0;
   recorder.begin(env, {static_cast<uint64_t>(episodes), static_cast<int>(config.id), demo_start});
@@ -148,7 +169,11 @@ ActorCore::~ActorCore() = default;
 
 void ActorCore::step() {
   Impl& s = *impl_;
-  if (!s.in_episode) s.begin_episode();
+  if (!s.in_episode && !s.in_demo) s.begin_episode();
+  if (s.in_demo) {
+    s.step_demonstration();
+    return;
+  }
   const AgentAction a = s.choose();
   const StepResult r = step_env(s.env, a);
   if (a.press) {
@@ -212,5 +237,6 @@ uint64_t ActorCore::curriculum_version() const { return impl_->curriculum_versio
 int64_t ActorCore::env_steps() const { return impl_->env_steps; }
 int64_t ActorCore::episodes() const { return impl_->episodes; }
 int64_t ActorCore::demo_starts() const { return impl_->demo_starts; }
+int64_t ActorCore::expert_steps() const { return impl_->expert_steps; }
 
 }  // namespace flatslide

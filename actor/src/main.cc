@@ -118,6 +118,7 @@ struct ActorProcess {
                     {"weights_version", double(core.weights_version())},
                     {"curriculum_version", double(core.curriculum_version())},
                     {"demo_starts", double(core.demo_starts())},
+                    {"expert_steps", double(core.expert_steps())},
                     {"unsent_batches", double(unsent)}},
                    n);
     static std::string last_note;

@@ -101,6 +101,28 @@ TEST(ActorCoreTest, TheCurriculumBroadcastDecidesObjectCounts) {
   EXPECT_FALSE(actor.set_curriculum(b, &error));
 }
 
+// A demonstration-state start runs the expert one action per step() call, so
+// the process's loop (its heartbeat) is never held for a whole expert
+// episode: every call advances the env steps or the expert steps by one.
+TEST(ActorCoreTest, ADemonstrationStartTakesOneCallPerExpertAction) {
+  ActorConfig c = fixed_actor(0);
+  c.curriculum = true;
+  c.demo_starts = true;
+  ActorModel m = small_actor_model();
+  m.curriculum.demo_eps_1 = m.curriculum.demo_eps_2 = 1.0;  // p_d = 1: every episode
+  ActorCore actor(world(), c, m, small_learned(), 1);
+  protocol::EpisodeResult r;
+  int calls = 0, from_demo = 0;
+  while (from_demo < 2 && calls < 400) {
+    actor.step();
+    ++calls;
+    EXPECT_EQ(actor.env_steps() + actor.expert_steps(), calls);
+    while (actor.take_episode(r)) from_demo += r.from_demo_state ? 1 : 0;
+  }
+  ASSERT_EQ(from_demo, 2);
+  EXPECT_GE(actor.expert_steps(), 2 * actor.demo_starts());  // each took >= 2 expert actions
+}
+
 TEST(ActorCoreTest, EveryKthEpisodeIsGreedyOnceWeightsArrived) {
   ActorConfig c = fixed_actor(0);
   c.curriculum = true;

@@ -71,7 +71,10 @@ class ActorCore {
             std::unique_ptr<Agent> agent, uint64_t incarnation);
   ~ActorCore();
 
-  // One environment action; starts the next episode first when needed.
+  // One environment action; starts the next episode first when needed. An
+  // episode that starts on a demonstration state first takes one call per
+  // action of the expert's run to it (expert_steps), so a caller between
+  // calls (the heartbeat) is never held up for a whole expert episode.
   void step();
 
   // Loads a weights packet. On a bad or mismatched packet returns false,
@@ -93,6 +96,7 @@ class ActorCore {
   int64_t env_steps() const;
   int64_t episodes() const;
   int64_t demo_starts() const;
+  int64_t expert_steps() const;  // expert actions of the demonstration-state starts
 
  private:
   struct Impl;

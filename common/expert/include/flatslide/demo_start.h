@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "flatslide/env.h"
 #include "flatslide/expert.h"
@@ -33,5 +34,23 @@ struct DemoStart {
 // `max_back` >= 1 caps j; `seed` draws j and seeds the expert.
 std::optional<DemoStart> demonstration_start(SlideEnv& env, ScriptedExpert& expert,
                                              const Scene& scene, uint64_t seed, int max_back);
+
+// The same demonstration one expert action at a time, for a caller with
+// other work between actions (an actor's heartbeat): begin(), then step()
+// until it returns true; result() is then what demonstration_start returns.
+class DemonstrationRun {
+ public:
+  void begin(SlideEnv& env, ScriptedExpert& expert, const Scene& scene, uint64_t seed,
+             int max_back);
+  // One expert action unless the demonstration has ended; true once it has.
+  bool step(SlideEnv& env, ScriptedExpert& expert);
+  // After step() returned true; moves the start out.
+  std::optional<DemoStart> result(const SlideEnv& env);
+
+ private:
+  std::vector<SimState> states_;  // states_[i]: before the expert's action i
+  uint64_t seed_ = 0;
+  int max_back_ = 1;
+};
 
 }  // namespace flatslide
