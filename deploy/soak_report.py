@@ -3,8 +3,8 @@
 RUN_DIR/soak/rss.tsv: "unix_s name pid rss_kB" every 5 s per process;
 RUN_DIR/soak/status.jsonl: every heartbeat (monitor --status-log);
 RUN_DIR/logs/*.log: the actors' and the replay's closing counts.
-Memory growth over the second half is read from the least-squares line
-through its samples (trend_growth_pct). Targets (issue 24): memory growth
+Memory growth over the second half is read from the Theil-Sen line through
+its samples (robust_growth_pct; the least-squares line's figure beside it). Targets (issue 24): memory growth
 under 5% over the second half, nothing
 lost on the reliable path, no stall over 5 s.
 """
@@ -13,15 +13,18 @@ import collections
 import json
 import os
 import re
+import statistics
 import sys
+
+
+def _second_half(points, start):
+    return [(t, kb) for t, kb in points if t >= start]
 
 
 def trend_growth_pct(points, start):
     """Growth (%) from `start` to the last sample along the least-squares
-    line through the samples from `start` on: a leak shows as its slope,
-    while the allocator's swings (tens of MB either way within seconds) do
-    not decide the figure as the two end samples alone would."""
-    half = [(t, kb) for t, kb in points if t >= start]
+    line through the samples from `start` on."""
+    half = _second_half(points, start)
     if len(half) < 2:
         return 0.0
     n = len(half)
@@ -35,6 +38,22 @@ def trend_growth_pct(points, start):
     return 100.0 * slope * (half[-1][0] - start) / at_start if at_start > 0 else 0.0
 
 
+def robust_growth_pct(points, start):
+    """The same along the Theil-Sen line (median of the pairwise slopes):
+    a process's resident memory jumps between a few levels as blocks above
+    the mmap threshold come and go (8 MB steps, both ways, within seconds),
+    which tilts a least-squares line by whichever level the last minutes
+    happen to sit at; a leak is a climb most pairs of samples agree on."""
+    half = _second_half(points, start)
+    slopes = [(b[1] - a[1]) / (b[0] - a[0])
+              for i, a in enumerate(half) for b in half[i + 1:] if b[0] != a[0]]
+    if not slopes:
+        return 0.0
+    slope = statistics.median(slopes)  # kB/s
+    level = statistics.median(kb - slope * (t - start) for t, kb in half)
+    return 100.0 * slope * (half[-1][0] - start) / level if level > 0 else 0.0
+
+
 def rss_figures(path):
     series = collections.defaultdict(list)  # name -> [(t, kB)]
     with open(path) as f:
@@ -46,9 +65,10 @@ def rss_figures(path):
     for name, points in sorted(series.items()):
         points.sort()
         t0, t1 = points[0][0], points[-1][0]
-        growth = trend_growth_pct(points, (t0 + t1) / 2)
+        mid = (t0 + t1) / 2
         out[name] = {"peak_rss_mb": round(max(kb for _, kb in points) / 1024, 1),
-                     "second_half_growth_pct": round(growth, 2)}
+                     "second_half_growth_pct": round(robust_growth_pct(points, mid), 2),
+                     "second_half_growth_lsq_pct": round(trend_growth_pct(points, mid), 2)}
     return out
 
 
@@ -119,7 +139,8 @@ def main(argv):
               "max_second_half_growth_pct": max((m["second_half_growth_pct"] for m in memory.values()),
                                                 default=0.0)}
     for name, m in memory.items():
-        print(f"soak: {name}: peak {m['peak_rss_mb']} MB, second half {m['second_half_growth_pct']:+.2f}%")
+        print(f"soak: {name}: peak {m['peak_rss_mb']} MB, second half {m['second_half_growth_pct']:+.2f}% "
+              f"(least squares {m['second_half_growth_lsq_pct']:+.2f}%)")
     print(f"soak: longest stall: learner {result['learner_longest_stall_s']} s, "
           f"actors {result['actor_longest_stall_s']} s; transitions published {counts['published']}, "
           f"received {counts['received']}, lost batches {counts['lost_batches']}, duplicates "

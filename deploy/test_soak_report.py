@@ -49,7 +49,8 @@ class SoakReportTest(unittest.TestCase):
             out = subprocess.run([sys.executable, os.path.join(HERE, "soak_report.py"), d,
                                   "--actors", "1"], capture_output=True, text=True, check=True)
         r = json.loads(out.stdout.strip().splitlines()[-1])
-        self.assertEqual(r["memory"]["learner"], {"peak_rss_mb": 2.1, "second_half_growth_pct": 5.0})
+        self.assertEqual(r["memory"]["learner"], {"peak_rss_mb": 2.1, "second_half_growth_pct": 5.0,
+                                                  "second_half_growth_lsq_pct": 5.0})
         self.assertLess(abs(r["memory"]["evaluator"]["second_half_growth_pct"]), 10.0)
         self.assertEqual(r["learner_longest_stall_s"], 7.0)  # 20 from t=3 to 30 at t=10
         # actor0: 3 s from t=1 to 4; actor1 moves every second with its expert steps
@@ -57,6 +58,20 @@ class SoakReportTest(unittest.TestCase):
         self.assertEqual(r["restarts"]["actor0"], 1)
         self.assertEqual(r["transitions"], {"published": 40, "received": 38, "lost_batches": 1,
                                             "duplicate_batches": 0})
+
+
+class GrowthTest(unittest.TestCase):
+    def test_level_switches_are_no_growth_and_a_climb_is(self):
+        sys.path.insert(0, HERE)
+        import soak_report
+        rng = random.Random(7)
+        # A 1000 kB floor with 25% of samples a level higher, the last 15 all high.
+        levels = [(t, 1000 + (500 if rng.random() < 0.25 or t >= 185 else 0)) for t in range(200)]
+        self.assertGreater(soak_report.trend_growth_pct(levels, 100), 15.0)
+        self.assertLess(abs(soak_report.robust_growth_pct(levels, 100)), 1.0)
+        # The same switches on a floor that climbs 10% over the second half.
+        climb = [(t, kb + (t - 100) if t >= 100 else kb) for t, kb in levels]
+        self.assertAlmostEqual(soak_report.robust_growth_pct(climb, 100), 9.9, delta=1.0)
 
 
 if __name__ == "__main__":
