@@ -119,7 +119,12 @@ export OMP_NUM_THREADS=1
 # (nothing to do when it already matches the settings). Off by default: the
 # learner's first update waited the 15-20 minutes the recording takes.
 if [ -z "$resume" ] && [ "$demos_first" = 1 ] && has_role replay; then
-  "$build_dir/tools/record_demos" "${cfg[@]}" --if-missing
+  # In the background so that a stop (INT or TERM) during it stops it too.
+  "$build_dir/tools/record_demos" "${cfg[@]}" --if-missing &
+  recorder=$!
+  trap 'kill -TERM "$recorder" 2>/dev/null; wait "$recorder"; echo "run_local.sh: stopped while recording B_d" >&2; exit 130' INT TERM
+  wait "$recorder"
+  trap - INT TERM
 fi
 
 declare -A pid cmd started fast_failures

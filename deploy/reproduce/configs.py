@@ -5,7 +5,9 @@ import yaml
 
 # The expert recorder's seed every run of a profile shares (cluster.yaml
 # replay.demo_seed): seed 1's own (1 ^ 0xD3D0), so the world seed varies the
-# learner and the actors while B_d is recorded once per profile and count.
+# learner and the actors while B_d is recorded once per profile, count and
+# reward (the extra reward is in the recorded rewards, so it has a file of
+# its own).
 DEMO_SEED = 1 ^ 0xD3D0
 
 
@@ -48,7 +50,7 @@ def cluster_config(root, run, run_dir, demo_dir):
     actor = section(cluster, "actor")
     actor["objects"], actor["targets"] = run.objects, run.targets
     replay = section(cluster, "replay")
-    replay["demo_file"] = os.path.join(demo_dir, f"{run.profile}_n{run.objects}.replay")
+    replay["demo_file"] = os.path.join(demo_dir, f"{run.profile}_n{run.objects}_{'er' if run.extra else 'noer'}.replay")
     replay["demo_seed"] = DEMO_SEED
     section(cluster, "evaluator")["suites"] = list(run.suites)
     return cluster

@@ -12,6 +12,7 @@ resumes from its checkpoint for the rest of its budget).
 """
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -133,7 +134,14 @@ def main(argv):
         print(path)
 
 
+def stop_on_term(_signum, _frame):
+    """SIGTERM stops the campaign as Ctrl-C does (the run in progress
+    checkpoints; the same command continues)."""
+    raise KeyboardInterrupt
+
+
 if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, stop_on_term)
     try:
         main(sys.argv[1:])
     except KeyboardInterrupt:

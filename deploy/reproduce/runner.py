@@ -96,7 +96,10 @@ class Runner:
                     write_atomically(trained_file, f"{int(done)}\n")
                 self.progress(run, "training" if began else "recording B_d", done, self.budget_s)
         except KeyboardInterrupt:
-            proc.send_signal(signal.SIGINT)  # run_local.sh: final checkpoint, clean stop
+            # TERM, not INT: a job started in the background by a shell has
+            # INT ignored, and run_local.sh stops alike on both (final
+            # checkpoint, or the recording of B_d cut short).
+            proc.send_signal(signal.SIGTERM)
             proc.wait()
             raise
         if proc.returncode != 0:

@@ -69,7 +69,7 @@ class ConfigTest(unittest.TestCase):
         self.check(Run("ours", "ours", 3, 1, True, False),
                    ["keep_on_table: true", "extra: false", "fall_penalty: 15",
                     "algorithm: ours", "lookahead: 3", "max_objects: 3", "algorithm1: true",
-                    "ours_n3.replay"])
+                    "ours_n3_noer.replay"])
 
 
 def jsonl(path, rows):

@@ -121,8 +121,13 @@ std::vector<Transition> expert_demonstrations(const AppConfig& app,
 }
 
 uint64_t demonstration_settings(const AppConfig& app, const CurriculumConfig& curriculum) {
+  // The world seed left out: the recorder draws from its own seed (the
+  // file's `seed` field), so runs that differ only in the world seed share
+  // one file.
+  AppConfig world = app;
+  world.seed = 0;
   std::ostringstream o;
-  o << dump_app_config(app) << "\ncurriculum: " << curriculum.min_objects << ' '
+  o << dump_app_config(world) << "\ncurriculum: " << curriculum.min_objects << ' '
     << curriculum.max_objects << ' ' << static_cast<int>(curriculum.targets) << "\n"
     << "sim model version: " << kSimModelVersion << "\n";
   return protocol::fnv1a64(o.str());

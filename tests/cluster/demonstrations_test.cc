@@ -72,6 +72,9 @@ TEST(DemonstrationsTest, AFileRoundTripIsExactAndMismatchesAreNamed) {
   other.episodes = 4;
   EXPECT_NE(demonstration_file_mismatch(path, other).find("episodes is 3 in the file, 4"),
             std::string::npos);
+  AppConfig reseeded = app;
+  reseeded.seed += 1;  // the world seed: the recorder draws from info.seed
+  EXPECT_EQ(demonstration_settings(reseeded, c), info.settings);
   AppConfig heavier = app;
   heavier.reward.fall_penalty += 1;
   other = info;

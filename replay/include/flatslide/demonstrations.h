@@ -72,7 +72,8 @@ struct DemonstrationFileInfo {
 };
 
 // FNV-1a 64 of what a demonstration depends on besides the fields above:
-// the world (dump_app_config), the curriculum's object counts and target
+// the world (dump_app_config, its seed left out: the recorder's is the
+// `seed` field), the curriculum's object counts and target
 // rule, and the simulator's model version (kSimModelVersion).
 uint64_t demonstration_settings(const AppConfig& app, const CurriculumConfig& curriculum);
 
