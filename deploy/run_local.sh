@@ -122,7 +122,7 @@ if [ -z "$resume" ] && [ "$demos_first" = 1 ] && has_role replay; then
   # In the background so that a stop (INT or TERM) during it stops it too.
   "$build_dir/tools/record_demos" "${cfg[@]}" --if-missing &
   recorder=$!
-  trap 'kill -TERM "$recorder" 2>/dev/null; wait "$recorder"; echo "run_local.sh: stopped while recording B_d" >&2; exit 130' INT TERM
+  trap 'kill -TERM "$recorder" 2>/dev/null; wait "$recorder" || true; echo "run_local.sh: stopped while recording B_d" >&2; exit 130' INT TERM
   wait "$recorder"
   trap - INT TERM
 fi

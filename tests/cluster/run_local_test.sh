@@ -4,6 +4,7 @@
 # given and an actor is killed with -9; run_local.sh restarts the actor, which
 # reads RUN_DIR/config/ (not the edited file), rejoins and acts on new
 # weights, and a TERM then stops the run cleanly (exit 0, final checkpoint).
+# Then a TERM during --demos-first's recording of B_d stops it at once.
 #   tests/cluster/run_local_test.sh BUILD_DIR
 set -uo pipefail
 build=${1:?usage: run_local_test.sh BUILD_DIR}
@@ -60,4 +61,23 @@ wait "${pid[run_local]}"; status=$?
 unset "pid[run_local]"
 [ "$status" = 0 ] || fail "run_local.sh exited with $status after TERM"
 [ -d "$dir/run/checkpoint" ] || fail "no final checkpoint"
+
+# A TERM while --demos-first records B_d stops the recording too (exit 130,
+# no file written, no recorder left running).
+sed -i 's/demo_episodes: 4,/demo_episodes: 100000,/' "$dir/cluster.yaml"
+sed -i "/not_a_key/d" "$dir/cluster.yaml"
+rm -f "$dir/b_d.replay" "$dir/b_d.replay.txt"
+FLATSLIDE_BUILD_DIR=$build "$root/deploy/run_local.sh" --actors 2 --no-build --no-evaluator \
+  --demos-first --run-dir "$dir/rec" --cluster-config "$dir/cluster.yaml" >"$dir/recording.log" 2>&1 &
+pid[run_local]=$!
+for _ in $(seq 100); do pgrep -f "record_demos .*$dir/rec/" >/dev/null && break; sleep 0.1; done
+pgrep -f "record_demos .*$dir/rec/" >/dev/null || fail "no record_demos for --demos-first"
+sleep 1
+kill -TERM "${pid[run_local]}"
+wait_exit 10 "${pid[run_local]}" || fail "run_local.sh still recording 10 s after TERM"
+wait "${pid[run_local]}"; status=$?
+unset "pid[run_local]"
+[ "$status" = 130 ] || fail "run_local.sh exited with $status after TERM while recording"
+pgrep -f "record_demos .*$dir/rec/" >/dev/null && fail "record_demos still running after the stop"
+[ ! -e "$dir/b_d.replay" ] || fail "a cut recording wrote the demonstration file"
 echo "run_local_test: passed"

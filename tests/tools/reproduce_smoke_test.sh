@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# deploy/reproduce.sh end to end on short runs (label "long", about 6
+# deploy/reproduce.sh end to end on short runs (label "long", about 7
 # minutes): a baseline (no demonstrations to record) trained for one
-# minute by run_local.sh, scored on 5 episodes per suite; its result file
-# and the tables name it; a second call trains nothing again. Then Table 3
+# minute by run_local.sh, interrupted and resumed on the way, scored on 5
+# episodes per suite; its result file and the tables name it; a second
+# call trains nothing again. Then Table 3
 # of a one-minute nine-object baseline: its weights through the robot
 # bridge in the simulated lab and the evaluator, 2 scenes of r9, c9, n9.
 set -euo pipefail
@@ -13,7 +14,26 @@ id=pdqn_paper_n3_noalg1_er_s1
 # A domain of its own: a training run beside it keeps domain 0.
 args=(table1 --only "$id" --budget 1 --episodes 5 --results "$tmp/results" --work "$tmp/work"
       --domain $((100 + $$ % 100)))
-FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args[@]}" 2>"$tmp/err"
+# Interrupted 20 s into its training (SIGTERM, as a Ctrl-C): no result,
+# a checkpoint, the seconds done kept; the rerun resumes for the rest.
+FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args[@]}" 2>"$tmp/err" &
+campaign=$!
+trained=$tmp/work/$id/trained_s
+for _ in $(seq 240); do
+  [ "$(cat "$trained" 2>/dev/null || echo 0)" -ge 20 ] && break
+  kill -0 $campaign 2>/dev/null || break
+  sleep 1
+done
+kill -TERM $campaign
+status=0; wait $campaign || status=$?
+[ "$status" = 130 ] || { cat "$tmp/err"; echo "interrupted campaign exited $status, not 130" >&2; exit 1; }
+[ ! -e "$tmp/results/runs/$id.json" ] || { echo "an interrupted run has a result" >&2; exit 1; }
+test -d "$tmp/work/$id/checkpoint" || { echo "no checkpoint after the interrupt" >&2; exit 1; }
+done_s=$(cat "$trained")
+[ "$done_s" -ge 20 ] && [ "$done_s" -lt 60 ] || { echo "trained_s $done_s after the interrupt" >&2; exit 1; }
+FLATSLIDE_BUILD_DIR=${1:-$root/build} "$root/deploy/reproduce.sh" "${args[@]}" 2>>"$tmp/err"
+grep -q "resumed .* at update" "$tmp/work/$id/logs/learner.log" \
+  || { echo "the rerun did not resume the learner's checkpoint" >&2; exit 1; }
 test -s "$tmp/results/runs/$id.json" || { cat "$tmp/err"; echo "no result file" >&2; exit 1; }
 /usr/bin/python3 - "$tmp/results/runs/$id.json" <<'PY'
 import json, sys
