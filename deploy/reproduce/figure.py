@@ -51,7 +51,7 @@ def fig4(results, path, suite="r6"):
     y_key = "success_" + suite
     for i, (label, curves) in enumerate(groups(results).items()):
         style = dict(color=plt.cm.tab10(i), marker=MARKERS[i % len(MARKERS)], markevery=6,
-                     markersize=5, label=label if True else None)
+                     markersize=5, label=label)
         for ax, x_key in zip(axes, ("env_steps", "minutes")):
             if len(curves) == 1:
                 c = curves[0]
@@ -73,7 +73,12 @@ def fig4(results, path, suite="r6"):
         ax.grid(alpha=0.3)
     fig.suptitle("Training on 2 targets + 4 obstacles (the paper's Figure 4 has no figures "
                  "in its text to draw beside these)", fontsize=10)
-    fig.legend(loc="lower center", ncol=3, bbox_to_anchor=(0.5, -0.02), frameon=False)
+    if groups(results):
+        fig.legend(loc="lower center", ncol=3, bbox_to_anchor=(0.5, -0.02), frameon=False)
+    else:
+        for ax in axes:
+            ax.text(0.5, 0.5, "no six-object run finished yet", ha="center",
+                    transform=ax.transAxes, color="0.4")
     fig.tight_layout(rect=(0, 0.12, 1, 0.95))
     fig.savefig(path, dpi=110)
     plt.close(fig)
