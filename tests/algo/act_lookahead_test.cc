@@ -11,6 +11,7 @@
 #include "flatslide/act_lookahead.h"
 #include "flatslide/act_veto.h"
 #include "flatslide/app_config.h"
+#include "flatslide/expert.h"
 #include "flatslide/scenegen.h"
 
 namespace flatslide {
@@ -24,7 +25,8 @@ struct Rig {
     app.sim.primitive.keep_on_table = false;
     env_config = {app.sim, app.task, app.reward};
   }
-  PerObjectTd3Agent agent(int lookahead, bool by_value, int depth = 1, int rollout = 0) const {
+  PerObjectTd3Agent agent(int lookahead, bool by_value, int depth = 1, int rollout = 0,
+                          bool actions = false) const {
     PerObjectTd3Config c;
     c.actor = {{32, 32}, {32}, false};
     c.critic = {{32, 32}, {32}, false};
@@ -32,6 +34,7 @@ struct Rig {
     c.lookahead_value = by_value;
     c.lookahead_depth = depth;
     c.lookahead_rollout = rollout;
+    c.lookahead_actions = actions;
     c.seed = 5;
     return PerObjectTd3Agent(obs.object_dim(), c, app.sim.primitive);
   }
@@ -238,6 +241,57 @@ TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
     differs += choose(one, rig.obs, env).object != best ? 1 : 0;
   }
   EXPECT_GT(differs, 0) << "the rollout chose as V(s') alone on every scene";
+}
+
+// lookahead_actions with rollout 3: each candidate scored by 1 + the least
+// j + h(s_j) over the greedy steps after it (a fall ends them; a success at
+// step j is j), h the expert's cost-to-go; a slide that drops something
+// never wins; the fewest estimated actions win.
+double brute_actions(PerObjectTd3Agent& plain, ObservationBuilder& obs, SlideEnv& fresh,
+                     const StepResult& first, int rollout) {
+  if (first.status.any_fell || first.primitive.unstable || !first.primitive.executed) {
+    return std::numeric_limits<double>::infinity();
+  }
+  if (first.end == EpisodeEnd::kSuccess) return 1;
+  double best = expert_cost_to_go(fresh);
+  for (int j = 1; j <= rollout && !first.done(); ++j) {
+    const ActionChoice a = choose(plain, obs, fresh);
+    if (a.object < 0) break;
+    const StepResult r = fresh.step(plain.to_slide(a));
+    if (r.status.any_fell || r.primitive.unstable) break;
+    if (r.end == EpisodeEnd::kSuccess) { best = std::min(best, double(j)); break; }
+    best = std::min(best, j + expert_cost_to_go(fresh));
+    if (r.done()) break;
+  }
+  return 1 + best;
+}
+
+TEST(ActLookaheadTest, ActionsTakeTheFewestEstimatedActions) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, true);
+  PerObjectTd3Agent by_value = rig.agent(3, true, 1, 3);
+  PerObjectTd3Agent counting = rig.agent(3, true, 1, 3, true);
+  SlideEnv env(rig.env_config);
+  int differs = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    std::vector<int> order = q_order(c0);
+    if (order.size() > 3) order.resize(3);
+    int best = -1;
+    double fewest = std::numeric_limits<double>::infinity();
+    for (int k : order) {
+      SlideEnv fresh(env.config());
+      const StepResult r = slide_of(env, plain, c0, k, fresh);
+      const double actions = brute_actions(plain, rig.obs, fresh, r, 3);
+      if (r.end == EpisodeEnd::kSuccess) { best = k; break; }
+      if (actions < fewest) { best = k; fewest = actions; }
+    }
+    if (best < 0) best = c0.object;  // every candidate dropped something
+    ASSERT_EQ(choose(counting, rig.obs, env).object, best) << "scene " << seed;
+    differs += choose(by_value, rig.obs, env).object != best ? 1 : 0;
+  }
+  EXPECT_GT(differs, 0) << "counting actions chose as the critic's value on every scene";
 }
 
 TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {

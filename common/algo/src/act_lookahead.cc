@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "flatslide/act_veto.h"
+#include "flatslide/expert.h"
 
 namespace flatslide {
 namespace {
@@ -95,6 +96,25 @@ double leaf_value(Search& s, int left) {
   return total + scale * state_value(s.agent, s.obs, s.twin, s.columns);
 }
 
+// lookahead_actions: estimated actions from the twin's state with `left`
+// steps of the episode left, the least j + h(s_j) over the first
+// lookahead_rollout greedy steps (j = 0: the state itself); a fall or an
+// unstable step ends the prefix, a success at step j is worth j.
+double actions_to_go(Search& s, int left) {
+  double best = expert_cost_to_go(s.twin);
+  const int steps = std::min(s.agent.config().lookahead_rollout, left);
+  for (int j = 1; j <= steps && best > j; ++j) {  // later steps cost at least j
+    const ActionChoice a = greedy_choice(s.agent, s.obs, s.twin, s.columns);
+    if (a.object < 0) break;
+    const StepResult r = s.twin.step(s.agent.to_slide(a));
+    if (r.status.any_fell || r.primitive.unstable) break;
+    if (r.end == EpisodeEnd::kSuccess) return std::min(best, double(j));
+    best = std::min(best, j + expert_cost_to_go(s.twin));
+    if (r.done()) break;
+  }
+  return best;
+}
+
 struct Outcome {
   bool acceptable = false;  // dropped nothing, stable, executed, moved its object
   bool success = false;
@@ -116,6 +136,14 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
                  std::hypot(after.pose.x - before.pose.x, after.pose.y - before.pose.y) >=
                      kMovedNothingM;
   const PerObjectTd3Config& c = s.agent.config();
+  if (c.lookahead_actions) {
+    const bool lost = r.status.any_fell || r.primitive.unstable || !r.primitive.executed;
+    const int left = r.done() ? 0 : budget - 1;  // an end without success: h alone
+    o.score = lost        ? -std::numeric_limits<double>::infinity()
+              : o.success ? -1.0
+                          : -(1.0 + actions_to_go(s, left));
+    return o;
+  }
   if (!c.lookahead_value) return o;
   o.score = r.reward.total;
   const int left = budget - 1;
@@ -138,7 +166,7 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
 Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget) {
   std::vector<int> order = by_q(choice);
   order.resize(std::min(order.size(), static_cast<size_t>(s.agent.config().lookahead)));
-  const bool by_value = s.agent.config().lookahead_value;
+  const bool by_value = s.agent.config().lookahead_value || s.agent.config().lookahead_actions;
   Best best;
   for (int k : order) {
     const Outcome o = try_slide(s, at, candidate_of(choice, k), depth, budget);
@@ -153,7 +181,8 @@ void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEn
                 ActionChoice& choice, std::vector<float>& columns) {
   SlideEnv twin(env.config());
   Search s{agent, obs, twin, columns};
-  const int depth = agent.config().lookahead_value ? agent.config().lookahead_depth : 1;
+  const PerObjectTd3Config& c = agent.config();
+  const int depth = c.lookahead_value && !c.lookahead_actions ? c.lookahead_depth : 1;
   const int budget = env.config().task.max_steps - env.steps();
   const Best best = best_of(s, env.save(), choice, depth, budget);
   if (best.object >= 0) choice = candidate_of(choice, best.object);

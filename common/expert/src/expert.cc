@@ -46,6 +46,13 @@ std::vector<bool> graspable_flags(const TaskStatus& status) {
 
 }  // namespace
 
+double expert_cost_to_go(const SlideEnv& env, const ExpertConfig& config) {
+  if (env.status().success()) return 0.0;
+  return expert_internal::cost_to_go(expert_internal::make_layout(env.scene(), env.states()),
+                                     graspable_flags(env.status()), config, env.config().task,
+                                     env.config().sim.primitive);
+}
+
 std::string validate_expert_config(const ExpertConfig& c) {
   if (c.max_candidates < 1) return "max_candidates must be at least 1";
   if (!(c.aim_overhang > 0 && c.aim_overhang < 1)) return "aim_overhang must be in (0, 1)";

@@ -140,6 +140,7 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("lookahead_value", a.lookahead_value);
   r.read("lookahead_depth", a.lookahead_depth, 1, 4);
   r.read("lookahead_rollout", a.lookahead_rollout, 0, 64);
+  r.read("lookahead_actions", a.lookahead_actions);
   r.read("margin_weight", a.margin_weight, closed(0, 100));
   r.read("margin", a.margin, closed(0, 100));
   r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
@@ -296,6 +297,7 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  lookahead_value: " << (a.lookahead_value ? "true" : "false")
     << "\n  lookahead_depth: " << a.lookahead_depth
     << "\n  lookahead_rollout: " << a.lookahead_rollout
+    << "\n  lookahead_actions: " << (a.lookahead_actions ? "true" : "false")
     << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
     << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions

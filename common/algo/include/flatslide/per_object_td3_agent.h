@@ -153,6 +153,14 @@ struct PerObjectTd3Config {
   // one-slide look-ahead's time per act.
   int lookahead_rollout = 5;
   double lookahead_discount = 0.95;  // per step; train settings set it to replay.gamma
+  // By value, each candidate scored in estimated actions instead of by the
+  // critic: 1 for its slide plus the least j + h(s_j) over the first
+  // lookahead_rollout greedy (vetoed) steps s_1..s_j from where it ends (j = 0:
+  // that state), h the scripted expert's cost-to-go (expert_cost_to_go: poses,
+  // shapes and the task only); the fewest actions win, a slide that drops
+  // something or goes unstable never does (lookahead_value and
+  // lookahead_depth are not read then: one level, by these scores).
+  bool lookahead_actions = false;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of

@@ -118,6 +118,11 @@ struct ExpertConfig {
 // Empty when valid, otherwise a sentence naming the bad field.
 std::string validate_expert_config(const ExpertConfig& config);
 
+// The expert's cost-to-go h (step 3 above) of `env`'s current layout:
+// estimated actions still needed, 0 when every target is graspable. Reads
+// only object poses and shapes (what perception gives) and the task.
+double expert_cost_to_go(const SlideEnv& env, const ExpertConfig& config = {});
+
 // Why act() chose what it chose (for traces and tests).
 struct ExpertDecision {
   std::string kind;     // proposal kind ("direct", "clear", ...) or "last_resort"
