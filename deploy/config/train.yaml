@@ -72,6 +72,7 @@ agent:                           # the learner; TD3 settings below serve every a
   lookahead_value: true          # bool, ours: execute the one of highest r + gamma max Q1(s'); false: the first that drops nothing and moves its object
   lookahead_depth: 1             # slides, ours, by value: 1 scores r + gamma max Q1(s'); d > 1 searches the best lookahead candidates d slides deep (lookahead^d slides per act)
   lookahead_rollout: 5           # steps, ours, by value: the last level's V(s') becomes the return of this many greedy steps in the twin, then V (0 = V alone; the actors never look ahead, cluster.yaml actor.lookahead)
+  lookahead_actions: false       # bool, ours: score candidates in estimated actions (1 + least j + h(s_j) over the rollout, h the expert's cost-to-go) instead of by value
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead
   bc_demo_unfiltered: true       # bool, ours: demonstration rows are cloned without the Q filter of bc_weight

@@ -41,13 +41,15 @@ def header(results, planned, title):
     done = [r for r in planned if r.id in results]
     commits = sorted({results[r.id]["commit"][:10] for r in done})
     budgets = sorted({results[r.id]["budget_min"] for r in done})
+    wall_h = sum(results[r.id].get("wall_min", 0) for r in done) / 60
     return [f"# {title}", "",
             f"Runs done: {len(done)} of {len(planned)} planned "
             f"(`deploy/reproduce.sh` continues the rest). Budget per training run: "
             f"{', '.join(f'{b:g}' for b in budgets) or NOT_RUN} minutes of "
             "`deploy/run_local.sh --actors 2` on one 2-core machine; every figure over 100 "
             "episodes per suite unless a run says otherwise; mean ±half the range across "
-            f"seeds. Commits: {', '.join(commits) or NOT_RUN}.", ""]
+            f"seeds. Machine time of these runs (B_d recordings, training, scoring): "
+            f"{wall_h:.1f} h. Commits: {', '.join(commits) or NOT_RUN}.", ""]
 
 
 def table1_rows(results, metric):

@@ -81,6 +81,10 @@ class Runner:
         cmd += ["--resume"] if resume else (["--demos-first"] if run.alg1 else [])
         self.supervise(run, cmd, trained, trained_file)
 
+    def wall_s(self, run):
+        """Machine seconds spent on the run so far, earlier attempts included."""
+        return self.wall_before + time.time() - self.began
+
     def supervise(self, run, cmd, trained, trained_file):
         """Runs cmd, counting its training time (after B_d is recorded)."""
         log = open(os.path.join(self.run_dir(run), "run_local.log"), "a")
@@ -94,6 +98,8 @@ class Runner:
                 done = trained + (time.time() - began if began else 0)
                 if began:
                     write_atomically(trained_file, f"{int(done)}\n")
+                write_atomically(os.path.join(self.run_dir(run), "wall_s"),
+                                 f"{int(self.wall_s(run))}\n")
                 self.progress(run, "training" if began else "recording B_d", done, self.budget_s)
         except KeyboardInterrupt:
             # TERM, not INT: a job started in the background by a shell has
@@ -182,6 +188,7 @@ class Runner:
                   "alg1": run.alg1, "extra": run.extra, "budget_min": self.budget_s / 60,
                   "actors": self.actors, "episodes_per_suite": self.episodes,
                   "commit": commit, "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+                  "wall_min": round(self.wall_s(run) / 60, 1),  # recording, training, scoring
                   **counts, "eval": figures,
                   "curve": curves.curve(run_dir, run.suites)}
         if table3 is not None:
@@ -190,6 +197,9 @@ class Runner:
         write_atomically(self.result_path(run), json.dumps(result, indent=1) + "\n")
 
     def run(self, run, commit):
+        os.makedirs(self.run_dir(run), exist_ok=True)
+        self.began = time.time()
+        self.wall_before = read_int(os.path.join(self.run_dir(run), "wall_s"))
         self.train(run)
         figures = self.evaluate(run)
         table3 = self.through_bridge(run) if self.bridge_episodes and run.objects == 9 else None

@@ -114,7 +114,7 @@ def read(path):
 def result(run, success, actions, curve=()):
     return {"id": run.id, "method": run.method, "profile": run.profile, "objects": run.objects,
             "seed": run.seed, "alg1": run.alg1, "extra": run.extra, "budget_min": 30,
-            "commit": "abcdef0123456", "curve": list(curve),
+            "commit": "abcdef0123456", "curve": list(curve), "wall_min": 45,
             "eval": {f"success_r{run.objects}": success, f"actions_r{run.objects}": actions,
                      f"success_c{run.objects}": success - 10,
                      f"actions_c{run.objects}": actions + 1,
@@ -164,6 +164,7 @@ class ReportTest(unittest.TestCase):
             png = os.path.getsize(os.path.join(d, "fig4.png"))
         self.assertEqual(len(paths), 4)
         self.assertIn(f"Runs done: 4 of {len(planned)} planned", t1)
+        self.assertIn("(B_d recordings, training, scoring): 3.0 h.", t1)  # 4 x 45 min
         self.assertIn("| Ours (paper profile) | - [98.8] | - [91.2] | 85.0 ±5.0 (n=2) [80.4] |", t1)
         self.assertIn("| P-DQN | - [91.2] | 40.0 [46.8] |", t1)
         self.assertIn("| paper | w/ | w/ | 85.0 ±5.0 (n=2) [80.4] | 75.0 ±5.0 (n=2) [77.8] | "
