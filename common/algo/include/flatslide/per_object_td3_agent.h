@@ -153,7 +153,7 @@ struct PerObjectTd3Config {
   // one-slide look-ahead's time per act.
   int lookahead_rollout = 5;
   double lookahead_discount = 0.95;  // per step; train settings set it to replay.gamma
-  // By value, each candidate scored in estimated actions instead of by the
+  // On: each candidate scored in estimated actions instead of by the
   // critic: 1 for its slide plus the least j + h(s_j) over the first
   // lookahead_rollout greedy (vetoed) steps s_1..s_j from where it ends (j = 0:
   // that state), h the scripted expert's cost-to-go (expert_cost_to_go: poses,
