@@ -119,6 +119,19 @@ def table3_values(runs, side, metric, suite=None):
     return values
 
 
+def refused_percent(runs):
+    """Per seed: the bridge's r9 and c9 episodes that ended in a refused
+    motion, percent (results written before the bridge counted its ends
+    have none)."""
+    values = []
+    for r in runs:
+        ends = [r["table3"]["bridge"].get(f"ends_{s}") for s in ("r9", "c9")]
+        if all(ends) and sum(sum(e.values()) for e in ends):
+            values.append(100.0 * sum(e.get("refused", 0) for e in ends)
+                          / sum(sum(e.values()) for e in ends))
+    return values
+
+
 def table3(results, planned):
     lines = header(results, planned, "Table 3: through the robot bridge, nine objects")
     episodes = sorted({r["table3"]["episodes"] for r in results.values() if "table3" in r})
@@ -127,10 +140,14 @@ def table3(results, planned):
               "to the fake UR3, MuJoCo), and tools/evaluate acts on the same scenes from the "
               f"simulator's state: {', '.join(map(str, episodes)) or NOT_RUN} first scenes of "
               "r9 and c9 together, and of the novel-object suite n9. The gap (evaluator minus "
-              "bridge) is what perception costs. Cells: ours [the paper's, on its robot].", "",
-              "| method | bridge success % | evaluator success % | gap, points | bridge actions "
-              "| evaluator actions | bridge n9 success % | evaluator n9 success % |",
-              "|---|---|---|---|---|---|---|---|"]
+              "bridge) is what perception and the arm's safety limits cost: the bridge refuses "
+              "a slide whose tool path leaves its limits (a box: the table plus 2 cm) and ends the "
+              "episode there, unexecuted and uncounted, where the evaluator executes it (such "
+              "a slide drops what it pushes). Cells: ours [the paper's, on its robot].", "",
+              "| method | bridge success % | evaluator success % | gap, points | bridge refused % "
+              "| bridge actions | evaluator actions | bridge n9 success % "
+              "| evaluator n9 success % |",
+              "|---|---|---|---|---|---|---|---|---|"]
     labels = [("ours", "paper", "Ours (paper profile)"), ("ours", "ours", "Ours (our defaults)")]
     labels += [(m, "paper", METHOD_NAMES[m]) for m in BASELINES]
     for method, profile, label in labels:
@@ -142,6 +159,7 @@ def table3(results, planned):
         bridge, evaluator = (table3_values(runs, s, "success") for s in ("bridge", "evaluator"))
         gap = [e - b for e, b in zip(evaluator, bridge)]
         cells = [spread(bridge) + tag(paper, 0), spread(evaluator), spread(gap),
+                 spread(refused_percent(runs)),
                  spread(table3_values(runs, "bridge", "actions")) + tag(paper, 1),
                  spread(table3_values(runs, "evaluator", "actions")),
                  spread(table3_values(runs, "bridge", "success", "n9")) + tag(novel, 0),

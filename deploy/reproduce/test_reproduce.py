@@ -151,7 +151,9 @@ class ReportTest(unittest.TestCase):
         for r, bridge, evaluator in ((done[0], 70, 80), (done[1], 80, 84)):
             r["table3"] = {"episodes": 20,
                            "bridge": {"success_r9": bridge, "success_c9": bridge - 10,
-                                      "actions_r9": 7.0, "actions_c9": 8.0, "success_n9": 60},
+                                      "actions_r9": 7.0, "actions_c9": 8.0, "success_n9": 60,
+                                      "ends_r9": {"success": 14, "refused": 6},
+                                      "ends_c9": {"success": 12, "step_limit": 8}},
                            "evaluator": {"success_r9": evaluator, "success_c9": evaluator,
                                          "actions_r9": 6.0, "actions_c9": 7.0, "success_n9": 70}}
         with tempfile.TemporaryDirectory() as d:
@@ -172,9 +174,9 @@ class ReportTest(unittest.TestCase):
         self.assertGreater(png, 10000)
         # bridge r9+c9 65 and 75, evaluator 80 and 84: gaps 15 and 9
         self.assertIn("| Ours (paper profile) | 70.0 ±5.0 (n=2) [82.3] | 82.0 ±2.0 (n=2) | "
-                      "12.0 ±3.0 (n=2) | 7.5 ±0.0 (n=2) [5.6] | 6.5 ±0.0 (n=2) | "
+                      "12.0 ±3.0 (n=2) | 15.0 ±0.0 (n=2) | 7.5 ±0.0 (n=2) [5.6] | 6.5 ±0.0 (n=2) | "
                       "60.0 ±0.0 (n=2) [76.5] | 70.0 ±0.0 (n=2) |", t3)
-        self.assertIn("| P-DQN | - [23.5] | - | - | - [11.9] | - | - | - |", t3)
+        self.assertIn("| P-DQN | - [23.5] | - | - | - | - [11.9] | - | - | - |", t3)
         self.assertIn("Runs done: 2 of 12 planned", t3)
 
 

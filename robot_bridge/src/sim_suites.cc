@@ -19,10 +19,16 @@ std::string SuiteTally::line() const {
 
 std::string SuiteTally::json() const {
   char b[160];
-  std::snprintf(b, sizeof b, "\"success_%s\": %.1f, \"actions_%s\": %.2f", suite.c_str(),
+  std::snprintf(b, sizeof b, "\"success_%s\": %.1f, \"actions_%s\": %.2f, \"ends_%s\": {", suite.c_str(),
                 episodes ? 100.0 * successes / episodes : 0.0, suite.c_str(),
-                episodes ? double(actions) / episodes : 0.0);
-  return b;
+                episodes ? double(actions) / episodes : 0.0, suite.c_str());
+  std::string out = b;
+  const char* comma = "";
+  for (const auto& [end, count] : ends) {
+    out += comma + ("\"" + end + "\": ") + std::to_string(count);
+    comma = ", ";
+  }
+  return out + "}";
 }
 
 std::vector<SuiteTally> run_sim_suites(SimLab& lab, const Actor& act, const BridgeSetup& setup, const SuiteRun& run,

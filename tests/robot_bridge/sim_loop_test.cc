@@ -12,6 +12,7 @@
 #include "flatslide/expert.h"
 #include "flatslide/scene_file.h"
 #include "flatslide/sim_lab.h"
+#include "flatslide/sim_suites.h"
 
 namespace flatslide {
 namespace {
@@ -133,6 +134,18 @@ TEST_F(SimLoopTest, AnObjectWithoutItsTagIsReportedNotGuessed) {
   EXPECT_NE(r.reason.find("tag 11 is in no catalogue entry"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("(tag 99) is not seen"), std::string::npos) << r.reason;
   EXPECT_TRUE(lab_->controller().programs().empty());
+}
+
+TEST(SuiteTallyTest, TheJsonCountsEachWayAnEpisodeEnded) {
+  SuiteTally t;
+  t.suite = "r9";
+  t.episodes = 4;
+  t.successes = 1;
+  t.actions = 10;
+  t.ends = {{"fell", 1}, {"refused", 2}, {"success", 1}};
+  EXPECT_EQ(t.json(), "\"success_r9\": 25.0, \"actions_r9\": 2.50, "
+                      "\"ends_r9\": {\"fell\": 1, \"refused\": 2, \"success\": 1}");
+  EXPECT_EQ(SuiteTally{}.json(), "\"success_\": 0.0, \"actions_\": 0.00, \"ends_\": {}");
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ struct SuiteTally {
   std::map<std::string, int> ends;  // EpisodeReport::end -> episodes
   // "r3: 20 episodes, success 100.0%, actions 1.40; success 20"
   std::string line() const;
-  // "\"success_r3\": 100.0, \"actions_r3\": 1.40"
+  // "\"success_r3\": 100.0, \"actions_r3\": 1.40, \"ends_r3\": {\"success\": 20}"
   std::string json() const;
 };
 
