@@ -74,9 +74,10 @@ double plan_drag_us(const SlideEnv& env, const AppConfig& app) {
 // builds, slides, policy passes).
 double lookahead_act_ms(const SlideEnv& env, ObservationBuilder& obs, PerObjectTd3Config config,
                         int lookahead, int depth, int rollout, const AppConfig& app,
-                        bool actions = false) {
+                        bool actions = false, double slack = 0) {
   config.lookahead = lookahead;
   config.lookahead_actions = actions;
+  config.lookahead_actions_slack = slack;
   config.lookahead_depth = depth;
   config.lookahead_rollout = rollout;
   PerObjectTd3Agent agent(obs.object_dim(), config, app.sim.primitive);
@@ -142,7 +143,7 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   PerObjectTd3Config oc;
   oc.actor.context_max = oc.critic.context_max = context_max;
   oc.margin_weight = margin_weight;
-  const int lookahead = oc.lookahead;
+  const int lookahead = 3;  // by value: the cluster evaluator's act (evaluator.rollout off)
   oc.lookahead = 0;  // the action time below is the networks'; the look-ahead's is apart
   PerObjectTd3Agent agent(obs.object_dim(), oc, app.sim.primitive);
   BatchBuilder builder(obs, agent);
@@ -177,6 +178,9 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   const double depth2_ms = lookahead_act_ms(env, obs, oc, lookahead, 2, 0, app);
   const double rollout5_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, 5, app);
   const double actions9_ms = lookahead_act_ms(env, obs, oc, 9, 1, 5, app, true);
+  const PerObjectTd3Config d;  // the default act's look-ahead
+  const double default_ms = lookahead_act_ms(env, obs, oc, d.lookahead, d.lookahead_depth, d.lookahead_rollout,
+                                             app, d.lookahead_actions, d.lookahead_actions_slack);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -186,17 +190,17 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("action among 9 objects: %.1f us CPU\n", infer_us);
   std::printf("drag plan (reach, table and shove guards) of one of 9 objects: %.2f us CPU\n",
               plan_us);
-  std::printf("greedy action among 9 objects with the look-ahead (agent.lookahead %d): %.1f ms CPU "
+  std::printf("greedy action among 9 objects with the look-ahead by value (lookahead %d): %.1f ms CPU "
               "one slide per candidate, %.1f ms two slides deep, %.1f ms with the 5-step rollout; "
               "every object scored in estimated actions with the rollout (lookahead 9, "
-              "lookahead_actions): %.1f ms\n",
-              lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms);
+              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms\n",
+              lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms, d.lookahead, default_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f, "
-              "\"act_lookahead_actions9_ms_n9\": %.1f}\n",
+              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f}\n",
               1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
-              rollout5_ms, actions9_ms);
+              rollout5_ms, actions9_ms, default_ms);
   return 0;
 }
 

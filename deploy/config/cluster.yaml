@@ -53,4 +53,4 @@ evaluator:
   suites: [r3, r6, r9, c3, c6, c9]  # names of deploy/suites/*.yaml
   suites_dir: "deploy/suites"    # relative to the repository root unless absolute
   episodes_per_suite: 20         # count, first scenes of each suite (0 = every scene)
-  rollout: false                 # bool, act with train.yaml's agent.lookahead_rollout too (off: about 4x the time per act; tools/evaluate uses it)
+  rollout: false                 # bool, act as train.yaml's agent says (off: by value over at most 3 candidates, one slide each, for a fraction of the time per act; tools/evaluate and the bridge act as train.yaml says)

@@ -68,11 +68,12 @@ agent:                           # the learner; TD3 settings below serve every a
   critic_displacement: false     # bool, ours and qtd3: critics also see the slide's displacement and the slid object's edge margins after it (flatslide/critic_input.h)
   veto_drag_m: 0.005             # m, ours: act-time choice of k leaves out objects whose proposed slide the guards would cut shorter (0 = off; flatslide/per_object_td3_agent.h)
   veto_graspable: false          # bool, ours: act-time choice of k leaves out targets already graspable
-  lookahead: 3                   # objects, ours: greedy acts slide the best objects by Q1 once each in a twin simulator (0 = off, the paper's act; flatslide/act_lookahead.h)
+  lookahead: 9                   # objects, ours: greedy acts slide the best objects by Q1 once each in a twin simulator (0 = off, the paper's act; flatslide/act_lookahead.h)
   lookahead_value: true          # bool, ours: execute the one of highest r + gamma max Q1(s'); false: the first that drops nothing and moves its object
   lookahead_depth: 1             # slides, ours, by value: 1 scores r + gamma max Q1(s'); d > 1 searches the best lookahead candidates d slides deep (lookahead^d slides per act)
-  lookahead_rollout: 5           # steps, ours, by value: the last level's V(s') becomes the return of this many greedy steps in the twin, then V (0 = V alone; the actors never look ahead, cluster.yaml actor.lookahead)
-  lookahead_actions: false       # bool, ours: score candidates in estimated actions (1 + least j + h(s_j) over the rollout, h the expert's cost-to-go) instead of by value
+  lookahead_rollout: 5           # steps, ours: each candidate is scored over this many greedy twin steps after its slide (by value: their return, then V; in actions: the least j + h(s_j)) (0 = where the slide ends alone; the actors never look ahead, cluster.yaml actor.lookahead)
+  lookahead_actions: true        # bool, ours: score candidates in estimated actions (1 + least j + h(s_j) over the rollout, h the expert's cost-to-go) instead of by value
+  lookahead_actions_slack: 1     # actions, with lookahead_actions: candidates within this many estimated actions of the fewest compete by value (0 = the fewest alone)
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead
   bc_demo_unfiltered: true       # bool, ours: demonstration rows are cloned without the Q filter of bc_weight

@@ -68,7 +68,7 @@ class ConfigTest(unittest.TestCase):
     def test_ours_in_our_defaults_without_the_extra_reward(self):
         self.check(Run("ours", "ours", 3, 1, True, False),
                    ["keep_on_table: true", "extra: false", "fall_penalty: 15",
-                    "algorithm: ours", "lookahead: 3", "max_objects: 3", "algorithm1: true",
+                    "algorithm: ours", "lookahead: 9", "max_objects: 3", "algorithm1: true",
                     "ours_n3_noer.replay"])
 
 

@@ -1,5 +1,6 @@
 // evaluator: scores the live policy (the weights topic) on fixed scene
 // suites every E weight versions. See --help.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -29,9 +30,16 @@ struct EvaluatorProcess {
         weights(node.weights_reader()), evals(node.eval_writer()),
         heartbeat(node, "evaluator", 0, incarnation, s.cluster.status_period) {}
 
-  // The settings it acts by: without evaluator.rollout, no rollout.
+  // The settings it acts by: without evaluator.rollout, the one-slide
+  // look-ahead by value over at most 3 candidates (the act it has always
+  // had; 3 did best by value without a rollout), whatever train.yaml acts by.
   static ClusterSettings acting(ClusterSettings settings) {
-    if (!settings.cluster.evaluator.rollout) settings.train.agent.lookahead_rollout = 0;
+    if (!settings.cluster.evaluator.rollout) {
+      PerObjectTd3Config& a = settings.train.agent;
+      a.lookahead_rollout = 0;
+      a.lookahead_actions = false;
+      a.lookahead = std::min(a.lookahead, 3);
+    }
     return settings;
   }
 

@@ -35,6 +35,7 @@ struct Rig {
     c.lookahead_depth = depth;
     c.lookahead_rollout = rollout;
     c.lookahead_actions = actions;
+    c.lookahead_actions_slack = 0;  // the fewest actions alone
     c.seed = 5;
     return PerObjectTd3Agent(obs.object_dim(), c, app.sim.primitive);
   }
@@ -206,6 +207,22 @@ TEST(ActLookaheadTest, DepthTwoTakesTheBestTwoSlideReturn) {
   EXPECT_GT(differs, 0) << "two slides deep chose as one slide deep on every scene";
 }
 
+// The by-value score of a rollout: the slide's reward `first` plus the
+// discounted return of `rollout` greedy steps in `fresh` and V where they end.
+double brute_value(PerObjectTd3Agent& plain, ObservationBuilder& obs, SlideEnv& fresh, StepResult r,
+                   int rollout) {
+  const double gamma = plain.config().lookahead_discount;
+  double score = r.reward.total, scale = gamma;
+  for (int i = 0; i < rollout && !r.done(); ++i) {
+    const ActionChoice a = choose(plain, obs, fresh);
+    r = fresh.step(plain.to_slide(a));
+    score += scale * r.reward.total;
+    scale *= gamma;
+  }
+  if (!r.done()) score += scale * value_at(plain, obs, fresh);
+  return score;
+}
+
 // lookahead_rollout 3: each candidate scored by its slide's reward plus the
 // discounted return of three greedy steps after it and V where they end.
 TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
@@ -213,7 +230,6 @@ TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
   PerObjectTd3Agent plain = rig.agent(0, true);
   PerObjectTd3Agent one = rig.agent(3, true);
   PerObjectTd3Agent rolling = rig.agent(3, true, 1, 3);
-  const double gamma = rolling.config().lookahead_discount;
   SlideEnv env(rig.env_config);
   int differs = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
@@ -225,16 +241,9 @@ TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
     double best_score = -std::numeric_limits<double>::infinity();
     for (int k : order) {
       SlideEnv fresh(env.config());
-      StepResult r = slide_of(env, plain, c0, k, fresh);
+      const StepResult r = slide_of(env, plain, c0, k, fresh);
       if (r.end == EpisodeEnd::kSuccess) { best = k; break; }
-      double score = r.reward.total, scale = gamma;
-      for (int i = 0; i < 3 && !r.done(); ++i) {
-        const ActionChoice a = choose(plain, rig.obs, fresh);
-        r = fresh.step(plain.to_slide(a));
-        score += scale * r.reward.total;
-        scale *= gamma;
-      }
-      if (!r.done()) score += scale * value_at(plain, rig.obs, fresh);
+      const double score = brute_value(plain, rig.obs, fresh, r, 3);
       if (score > best_score) { best = k; best_score = score; }
     }
     ASSERT_EQ(choose(rolling, rig.obs, env).object, best) << "scene " << seed;
@@ -292,6 +301,48 @@ TEST(ActLookaheadTest, ActionsTakeTheFewestEstimatedActions) {
     differs += choose(by_value, rig.obs, env).object != best ? 1 : 0;
   }
   EXPECT_GT(differs, 0) << "counting actions chose as the critic's value on every scene";
+}
+
+// lookahead_actions_slack 1: of the candidates within one estimated action
+// of the fewest (none that drops something), the one of highest by-value
+// score; on some scene not the fewest actions' choice.
+TEST(ActLookaheadTest, ActionsWithASlackTakeTheBestValueNearTheFewest) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, true);
+  PerObjectTd3Agent counting = rig.agent(3, true, 1, 3, true);
+  PerObjectTd3Config c = counting.config();
+  c.lookahead_actions_slack = 1.0;
+  PerObjectTd3Agent slack(rig.obs.object_dim(), c, rig.app.sim.primitive);
+  SlideEnv env(rig.env_config);
+  int differs = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    std::vector<int> order = q_order(c0);
+    if (order.size() > 3) order.resize(3);
+    std::vector<std::pair<double, double>> scores;  // actions, value
+    int success = -1;
+    for (int k : order) {
+      SlideEnv counted(env.config()), valued(env.config());
+      const StepResult r = slide_of(env, plain, c0, k, counted);
+      if (r.end == EpisodeEnd::kSuccess) { success = k; break; }
+      scores.emplace_back(brute_actions(plain, rig.obs, counted, r, 3),
+                          brute_value(plain, rig.obs, valued, slide_of(env, plain, c0, k, valued), 3));
+    }
+    int best = success >= 0 ? success : c0.object;
+    if (success < 0) {
+      double fewest = std::numeric_limits<double>::infinity();
+      for (const auto& [a, v] : scores) fewest = std::min(fewest, a);
+      double value = -std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < scores.size(); ++i) {
+        const auto& [a, v] = scores[i];
+        if (std::isfinite(a) && a <= fewest + 1.0 && v > value) { best = order[i]; value = v; }
+      }
+    }
+    ASSERT_EQ(choose(slack, rig.obs, env).object, best) << "scene " << seed;
+    differs += choose(counting, rig.obs, env).object != best ? 1 : 0;
+  }
+  EXPECT_GT(differs, 0) << "the slack chose as the fewest actions on every scene";
 }
 
 TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {

@@ -76,54 +76,60 @@ struct Best {
 
 Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget);
 
-// The value of the twin's state with `left` steps of the episode left:
-// 0 when none is left (the step limit ends it); else V(s), or with
-// lookahead_rollout > 0 the discounted return of that many greedy (vetoed)
-// steps in the twin plus the discounted V of where they end.
-double leaf_value(Search& s, int left) {
-  const PerObjectTd3Config& c = s.agent.config();
-  const int steps = std::min(c.lookahead_rollout, left);
-  double total = 0, scale = 1;
-  for (int i = 0; i < steps; ++i) {
-    const ActionChoice a = greedy_choice(s.agent, s.obs, s.twin, s.columns);
-    if (a.object < 0) return total;
-    const StepResult r = s.twin.step(s.agent.to_slide(a));
-    total += scale * r.reward.total;
-    scale *= c.lookahead_discount;
-    if (r.done()) return total;
-  }
-  if (steps == left) return total;
-  return total + scale * state_value(s.agent, s.obs, s.twin, s.columns);
-}
+// What the greedy (vetoed) steps from the twin's state say of it, with
+// `left` steps of the episode left (0: the step limit ends it). By value:
+// the discounted return of lookahead_rollout steps plus the discounted V
+// of where they end (no V once no step is left; 0 rollout steps: V alone).
+// In actions (lookahead_actions): the least j + h(s_j) over those steps
+// (j = 0: the state itself); a fall or an unstable step ends the prefix,
+// a success at step j is worth j. Each is computed only where read.
+struct Rollout {
+  double value = 0;
+  double actions = 0;
+};
 
-// lookahead_actions: estimated actions from the twin's state with `left`
-// steps of the episode left, the least j + h(s_j) over the first
-// lookahead_rollout greedy steps (j = 0: the state itself); a fall or an
-// unstable step ends the prefix, a success at step j is worth j.
-double actions_to_go(Search& s, int left) {
-  double best = expert_cost_to_go(s.twin);
-  const int steps = std::min(s.agent.config().lookahead_rollout, left);
-  for (int j = 1; j <= steps && best > j; ++j) {  // later steps cost at least j
+Rollout roll_out(Search& s, int left) {
+  const PerObjectTd3Config& c = s.agent.config();
+  const bool value = !c.lookahead_actions || c.lookahead_actions_slack > 0;
+  bool counting = c.lookahead_actions;  // the action estimate's prefix is open
+  Rollout out;
+  if (counting) out.actions = expert_cost_to_go(s.twin);
+  const int steps = std::min(c.lookahead_rollout, left);
+  double scale = 1;
+  for (int j = 1; j <= steps; ++j) {
+    if (!value && !(counting && out.actions > j)) return out;  // later steps cost at least j
     const ActionChoice a = greedy_choice(s.agent, s.obs, s.twin, s.columns);
-    if (a.object < 0) break;
+    if (a.object < 0) return out;
     const StepResult r = s.twin.step(s.agent.to_slide(a));
-    if (r.status.any_fell || r.primitive.unstable) break;
-    if (r.end == EpisodeEnd::kSuccess) return std::min(best, double(j));
-    best = std::min(best, j + expert_cost_to_go(s.twin));
-    if (r.done()) break;
+    out.value += scale * r.reward.total;
+    scale *= c.lookahead_discount;
+    if (counting && (r.status.any_fell || r.primitive.unstable)) {
+      counting = false;
+    } else if (counting && r.end == EpisodeEnd::kSuccess) {
+      out.actions = std::min(out.actions, double(j));
+      counting = false;
+    } else if (counting) {
+      out.actions = std::min(out.actions, j + expert_cost_to_go(s.twin));
+    }
+    if (r.done()) return out;
   }
-  return best;
+  if (value && steps < left) out.value += scale * state_value(s.agent, s.obs, s.twin, s.columns);
+  return out;
 }
 
 struct Outcome {
   bool acceptable = false;  // dropped nothing, stable, executed, moved its object
   bool success = false;
-  double score = 0;         // r + discount * (search below or leaf), lookahead_value only
+  // By value: r + discount * (search below or the rollout's value); in
+  // actions: minus the estimated actions, 1 for this slide included.
+  double score = 0;
+  double value = 0;  // in actions with a slack: the by-value score
 };
 
 // Slides `candidate` from `start` in the twin, with `budget` steps of the
 // episode left counting this one; by value, scores the result by
-// `depth - 1` more levels of search (leaf_value at the last level).
+// `depth - 1` more levels of search (the rollout's value at the last level);
+// in actions, by 1 + the rollout's estimate.
 Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidate, int depth,
                   int budget) {
   s.twin.reset(start);
@@ -138,10 +144,12 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
   const PerObjectTd3Config& c = s.agent.config();
   if (c.lookahead_actions) {
     const bool lost = r.status.any_fell || r.primitive.unstable || !r.primitive.executed;
-    const int left = r.done() ? 0 : budget - 1;  // an end without success: h alone
-    o.score = lost        ? -std::numeric_limits<double>::infinity()
-              : o.success ? -1.0
-                          : -(1.0 + actions_to_go(s, left));
+    o.score = lost ? -std::numeric_limits<double>::infinity() : -1.0;
+    o.value = r.reward.total;
+    if (lost || o.success) return o;
+    const Rollout after = roll_out(s, r.done() ? 0 : budget - 1);  // an end without success: h alone
+    o.score -= after.actions;
+    o.value += c.lookahead_discount * after.value;
     return o;
   }
   if (!c.lookahead_value) return o;
@@ -150,7 +158,7 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
   if (r.done() || left <= 0) return o;
   double below = 0;
   if (depth <= 1) {
-    below = leaf_value(s, left);
+    below = roll_out(s, left).value;
   } else {
     const SimState next = s.twin.save();
     const ActionChoice inner = greedy_choice(s.agent, s.obs, s.twin, s.columns);
@@ -161,6 +169,20 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
   return o;
 }
 
+// Of the candidates within `slack` estimated actions of the fewest
+// (`fewest`), the one of highest by-value score (ties: the first tried).
+Best by_value_within(const std::vector<std::pair<int, Outcome>>& tried, const Best& fewest, double slack) {
+  Best out = fewest;
+  double value = -std::numeric_limits<double>::infinity();
+  for (const auto& [k, o] : tried) {
+    if (std::isfinite(o.score) && o.score >= fewest.score - slack && o.value > value) {
+      out = Best{k, o.score};
+      value = o.value;
+    }
+  }
+  return out;
+}
+
 // The best of `choice`'s `lookahead` objects of highest Q1, each slid from
 // `at`; a simulated success ends the search at once.
 Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget) {
@@ -168,13 +190,16 @@ Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int dept
   order.resize(std::min(order.size(), static_cast<size_t>(s.agent.config().lookahead)));
   const bool by_value = s.agent.config().lookahead_value || s.agent.config().lookahead_actions;
   Best best;
+  std::vector<std::pair<int, Outcome>> tried;
   for (int k : order) {
     const Outcome o = try_slide(s, at, candidate_of(choice, k), depth, budget);
     if (o.success) return Best{k, o.score};
     if (!by_value && o.acceptable) return Best{k, 0.0};
     if (by_value && o.score > best.score) best = Best{k, o.score};
+    tried.emplace_back(k, o);
   }
-  return best;
+  const double slack = s.agent.config().lookahead_actions_slack;
+  return s.agent.config().lookahead_actions && slack > 0 ? by_value_within(tried, best, slack) : best;
 }
 
 void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,

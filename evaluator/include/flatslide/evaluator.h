@@ -29,10 +29,12 @@ struct EvaluatorConfig {
   std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};  // names in suites_dir
   std::string suites_dir = "deploy/suites";  // relative to the repository root unless absolute
   int episodes_per_suite = 20;         // the suite's first scenes (0: every scene)
-  // true: acts with train.yaml's agent.lookahead_rollout too. Off: it costs
-  // about 4 times the look-ahead's time per act, so a six-suite round (14
-  // minutes beside training) would take about an hour and the learning
-  // curve would get few points; tools/evaluate scores with all of train.yaml.
+  // true: acts as train.yaml's agent says (the default act: 9 candidates in
+  // estimated actions with the 5-step rollout). Off: by value over at most 3
+  // candidates, one slide each; the default act costs about 16 times as much
+  // per act (deploy/bench.sh learner), so a six-suite round (14 minutes
+  // beside training) would take hours and the learning curve would get few
+  // points; tools/evaluate and the bridge act with all of train.yaml.
   bool rollout = false;
 };
 

@@ -134,10 +134,11 @@ struct PerObjectTd3Config {
   // r + lookahead_discount * max_k Q1(s', pi(s', o^k)) (0 after an end).
   // Greedy acting only (act_lookahead.h). Why: the critic ranks slides it
   // cannot see through; at nine objects the step-limit episodes were mostly
-  // slides that made no progress. 3 by value: more candidates did worse
-  // (the critic's errors over more states), the veto alone turned falls
-  // into step limits (docs/learning.md).
-  int lookahead = 3;
+  // slides that made no progress. By value alone 3 did best (more
+  // candidates, more of the critic's errors to pick), the veto alone turned
+  // falls into step limits; 9 (every object at nine) with lookahead_actions
+  // below (docs/learning.md).
+  int lookahead = 9;
   bool lookahead_value = true;
   // Slides deep the by-value look-ahead searches: 1 scores each candidate by
   // r + discount * V(s'); d > 1 scores it by r + discount * the best of the
@@ -160,7 +161,15 @@ struct PerObjectTd3Config {
   // shapes and the task only); the fewest actions win, a slide that drops
   // something or goes unstable never does (lookahead_value and
   // lookahead_depth are not read then: one level, by these scores).
-  bool lookahead_actions = false;
+  bool lookahead_actions = true;
+  // actions, with lookahead_actions: every candidate within this many
+  // estimated actions of the fewest competes by value instead (the
+  // by-value score of lookahead_value, from the same rollout); 0 = the
+  // fewest estimated actions alone. 1, with 9 candidates: on two seeds'
+  // weights fewer actions on r9, c6 and c9 than by value with 3, and fewer
+  // step limits than the fewest actions alone, whose step-limit episodes
+  // slid the same obstacles back and forth (docs/learning.md).
+  double lookahead_actions_slack = 1;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
