@@ -18,11 +18,11 @@ std::string SuiteTally::line() const {
 }
 
 std::string SuiteTally::json() const {
-  char b[160];
-  std::snprintf(b, sizeof b, "\"success_%s\": %.1f, \"actions_%s\": %.2f, \"ends_%s\": {", suite.c_str(),
-                episodes ? 100.0 * successes / episodes : 0.0, suite.c_str(),
-                episodes ? double(actions) / episodes : 0.0, suite.c_str());
-  std::string out = b;
+  char success[32], mean[32];
+  std::snprintf(success, sizeof success, "%.1f", episodes ? 100.0 * successes / episodes : 0.0);
+  std::snprintf(mean, sizeof mean, "%.2f", episodes ? double(actions) / episodes : 0.0);
+  std::string out = "\"success_" + suite + "\": " + success + ", \"actions_" + suite + "\": " + mean +
+                    ", \"ends_" + suite + "\": {";
   const char* comma = "";
   for (const auto& [end, count] : ends) {
     out += comma + ("\"" + end + "\": ") + std::to_string(count);
