@@ -74,8 +74,9 @@ double plan_drag_us(const SlideEnv& env, const AppConfig& app) {
 // builds, slides, policy passes).
 double lookahead_act_ms(const SlideEnv& env, ObservationBuilder& obs, PerObjectTd3Config config,
                         int lookahead, int depth, int rollout, const AppConfig& app,
-                        bool actions = false, double slack = 0) {
+                        bool actions = false, double slack = 0, bool expert = false) {
   config.lookahead = lookahead;
+  config.lookahead_expert = expert;
   config.lookahead_actions = actions;
   config.lookahead_actions_slack = slack;
   config.lookahead_depth = depth;
@@ -181,6 +182,8 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   const PerObjectTd3Config d;  // the default act's look-ahead
   const double default_ms = lookahead_act_ms(env, obs, oc, d.lookahead, d.lookahead_depth, d.lookahead_rollout,
                                              app, d.lookahead_actions, d.lookahead_actions_slack);
+  const double expert_ms = lookahead_act_ms(env, obs, oc, d.lookahead, d.lookahead_depth, d.lookahead_rollout,
+                                            app, d.lookahead_actions, d.lookahead_actions_slack, true);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -193,14 +196,16 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("greedy action among 9 objects with the look-ahead by value (lookahead %d): %.1f ms CPU "
               "one slide per candidate, %.1f ms two slides deep, %.1f ms with the 5-step rollout; "
               "every object scored in estimated actions with the rollout (lookahead 9, "
-              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms\n",
-              lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms, d.lookahead, default_ms);
+              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms, with the "
+              "expert's act a candidate too (lookahead_expert): %.1f ms\n",
+              lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms, d.lookahead, default_ms,
+              expert_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f, "
-              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f}\n",
+              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_expert_ms_n9\": %.1f}\n",
               1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
-              rollout5_ms, actions9_ms, default_ms);
+              rollout5_ms, actions9_ms, default_ms, expert_ms);
   return 0;
 }
 

@@ -345,6 +345,45 @@ TEST(ActLookaheadTest, ActionsWithASlackTakeTheBestValueNearTheFewest) {
   EXPECT_GT(differs, 0) << "the slack chose as the fewest actions on every scene";
 }
 
+// lookahead_expert: the scripted expert's act joins the candidates (here
+// the agent's best object by Q1 and the expert's act, in estimated actions);
+// on some scene the expert's act wins.
+TEST(ActLookaheadTest, TheExpertsActJoinsTheCandidates) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, true);
+  PerObjectTd3Config c = rig.agent(1, true, 1, 3, true).config();
+  c.lookahead_expert = true;
+  PerObjectTd3Agent joined(rig.obs.object_dim(), c, rig.app.sim.primitive);
+  SlideEnv env(rig.env_config);
+  int expert_won = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    ScriptedExpert expert;
+    expert.begin_episode(env, 0);
+    const SlideAction e = expert.act(env);
+    ActionChoice by_expert = c0;
+    by_expert.object = e.object;
+    plain.encode(e.distance, e.angle, by_expert.a_d, by_expert.a_theta);
+    ActionChoice best = c0;
+    double fewest = std::numeric_limits<double>::infinity();
+    for (const ActionChoice& candidate : {c0, by_expert}) {
+      SlideEnv fresh(env.config());
+      fresh.reset(env.save());
+      const StepResult r = fresh.step(plain.to_slide(candidate));
+      const double actions = brute_actions(plain, rig.obs, fresh, r, 3);
+      if (r.end == EpisodeEnd::kSuccess) { best = candidate; break; }
+      if (actions < fewest) { best = candidate; fewest = actions; }
+    }
+    const ActionChoice got = choose(joined, rig.obs, env);
+    ASSERT_EQ(got.object, best.object) << "scene " << seed;
+    ASSERT_EQ(got.a_d, best.a_d) << "scene " << seed;
+    ASSERT_EQ(got.a_theta, best.a_theta) << "scene " << seed;
+    expert_won += got.a_d == by_expert.a_d && got.object == by_expert.object ? 1 : 0;
+  }
+  EXPECT_GT(expert_won, 0) << "the expert's act never won";
+}
+
 TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {
   Rig rig;
   PerObjectTd3Agent plain = rig.agent(0, false);

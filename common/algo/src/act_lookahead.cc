@@ -69,12 +69,23 @@ struct Search {
   std::vector<float>& columns;
 };
 
+// The `lookahead` objects of `choice` of highest Q1, each with its own
+// proposal, best first.
+std::vector<ActionChoice> candidates_of(const ActionChoice& choice, int lookahead) {
+  std::vector<int> order = by_q(choice);
+  order.resize(std::min(order.size(), static_cast<size_t>(lookahead)));
+  std::vector<ActionChoice> out;
+  for (int k : order) out.push_back(candidate_of(choice, k));
+  return out;
+}
+
 struct Best {
-  int object = -1;
+  int index = -1;  // into the candidates searched
   double score = -std::numeric_limits<double>::infinity();
 };
 
-Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget);
+Best best_of(Search& s, const SimState& at, const std::vector<ActionChoice>& candidates, int depth,
+             int budget);
 
 // What the greedy (vetoed) steps from the twin's state say of it, with
 // `left` steps of the episode left (0: the step limit ends it). By value:
@@ -162,44 +173,60 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
   } else {
     const SimState next = s.twin.save();
     const ActionChoice inner = greedy_choice(s.agent, s.obs, s.twin, s.columns);
-    const Best b = inner.object >= 0 ? best_of(s, next, inner, depth - 1, left) : Best{};
-    below = b.object >= 0 ? b.score : 0.0;
+    const Best b = inner.object >= 0
+                       ? best_of(s, next, candidates_of(inner, c.lookahead), depth - 1, left)
+                       : Best{};
+    below = b.index >= 0 ? b.score : 0.0;
   }
   o.score += c.lookahead_discount * below;
   return o;
 }
 
-// Of the candidates within `slack` estimated actions of the fewest
+// Of the outcomes within `slack` estimated actions of the fewest
 // (`fewest`), the one of highest by-value score (ties: the first tried).
-Best by_value_within(const std::vector<std::pair<int, Outcome>>& tried, const Best& fewest, double slack) {
+Best by_value_within(const std::vector<Outcome>& tried, const Best& fewest, double slack) {
   Best out = fewest;
   double value = -std::numeric_limits<double>::infinity();
-  for (const auto& [k, o] : tried) {
+  for (size_t i = 0; i < tried.size(); ++i) {
+    const Outcome& o = tried[i];
     if (std::isfinite(o.score) && o.score >= fewest.score - slack && o.value > value) {
-      out = Best{k, o.score};
+      out = Best{static_cast<int>(i), o.score};
       value = o.value;
     }
   }
   return out;
 }
 
-// The best of `choice`'s `lookahead` objects of highest Q1, each slid from
-// `at`; a simulated success ends the search at once.
-Best best_of(Search& s, const SimState& at, const ActionChoice& choice, int depth, int budget) {
-  std::vector<int> order = by_q(choice);
-  order.resize(std::min(order.size(), static_cast<size_t>(s.agent.config().lookahead)));
-  const bool by_value = s.agent.config().lookahead_value || s.agent.config().lookahead_actions;
+// The best of `candidates`, each slid from `at`; a simulated success ends
+// the search at once.
+Best best_of(Search& s, const SimState& at, const std::vector<ActionChoice>& candidates, int depth,
+             int budget) {
+  const PerObjectTd3Config& c = s.agent.config();
+  const bool by_value = c.lookahead_value || c.lookahead_actions;
   Best best;
-  std::vector<std::pair<int, Outcome>> tried;
-  for (int k : order) {
-    const Outcome o = try_slide(s, at, candidate_of(choice, k), depth, budget);
-    if (o.success) return Best{k, o.score};
-    if (!by_value && o.acceptable) return Best{k, 0.0};
-    if (by_value && o.score > best.score) best = Best{k, o.score};
-    tried.emplace_back(k, o);
+  std::vector<Outcome> tried;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const Outcome o = try_slide(s, at, candidates[i], depth, budget);
+    const int index = static_cast<int>(i);
+    if (o.success) return Best{index, o.score};
+    if (!by_value && o.acceptable) return Best{index, 0.0};
+    if (by_value && o.score > best.score) best = Best{index, o.score};
+    tried.push_back(o);
   }
-  const double slack = s.agent.config().lookahead_actions_slack;
-  return s.agent.config().lookahead_actions && slack > 0 ? by_value_within(tried, best, slack) : best;
+  const bool slack = c.lookahead_actions && c.lookahead_actions_slack > 0;
+  return slack ? by_value_within(tried, best, c.lookahead_actions_slack) : best;
+}
+
+// The scripted expert's act at `env`'s state as one more candidate (its
+// object's Q1 and proposals kept; the action encoded in the agent's units).
+ActionChoice expert_candidate(const PerObjectTd3Agent& agent, const SlideEnv& env, const ActionChoice& chosen) {
+  ScriptedExpert expert;
+  expert.begin_episode(env, 0);
+  const SlideAction a = expert.act(env);
+  ActionChoice c = chosen;
+  c.object = a.object;
+  agent.encode(a.distance, a.angle, c.a_d, c.a_theta);
+  return c;
 }
 
 void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
@@ -209,8 +236,10 @@ void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEn
   const PerObjectTd3Config& c = agent.config();
   const int depth = c.lookahead_value && !c.lookahead_actions ? c.lookahead_depth : 1;
   const int budget = env.config().task.max_steps - env.steps();
-  const Best best = best_of(s, env.save(), choice, depth, budget);
-  if (best.object >= 0) choice = candidate_of(choice, best.object);
+  std::vector<ActionChoice> candidates = candidates_of(choice, c.lookahead);
+  if (c.lookahead_expert) candidates.push_back(expert_candidate(agent, env, choice));
+  const Best best = best_of(s, env.save(), candidates, depth, budget);
+  if (best.index >= 0) choice = candidates[static_cast<size_t>(best.index)];
 }
 
 }  // namespace

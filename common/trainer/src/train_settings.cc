@@ -142,6 +142,7 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("lookahead_rollout", a.lookahead_rollout, 0, 64);
   r.read("lookahead_actions", a.lookahead_actions);
   r.read("lookahead_actions_slack", a.lookahead_actions_slack, closed(0, 15));
+  r.read("lookahead_expert", a.lookahead_expert);
   r.read("margin_weight", a.margin_weight, closed(0, 100));
   r.read("margin", a.margin, closed(0, 100));
   r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
@@ -300,6 +301,7 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  lookahead_rollout: " << a.lookahead_rollout
     << "\n  lookahead_actions: " << (a.lookahead_actions ? "true" : "false")
     << "\n  lookahead_actions_slack: " << d(a.lookahead_actions_slack)
+    << "\n  lookahead_expert: " << (a.lookahead_expert ? "true" : "false")
     << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
     << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions

@@ -170,6 +170,10 @@ struct PerObjectTd3Config {
   // step limits than the fewest actions alone, whose step-limit episodes
   // slid the same obstacles back and forth (docs/learning.md).
   double lookahead_actions_slack = 1;
+  // On: the scripted expert's act at the state (flatslide/expert.h: poses,
+  // shapes and the task, its own one-step simulation) joins the candidates,
+  // scored as they are.
+  bool lookahead_expert = false;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
