@@ -67,26 +67,43 @@ double plan_drag_us(const SlideEnv& env, const AppConfig& app) {
   return sink >= 0 ? us : -us;  // keeps the loop from being optimised away
 }
 
-// ms per greedy action of an untrained agent with `lookahead` candidates
-// searched `depth` slides deep, each scored after `rollout` greedy twin steps
-// (act_lookahead.h) on env's 9-object scene:
-// what the look-ahead adds to the evaluator's and the bridge's steps (twin
-// builds, slides, policy passes).
-double lookahead_act_ms(const SlideEnv& env, ObservationBuilder& obs, PerObjectTd3Config config,
-                        int lookahead, int depth, int rollout, const AppConfig& app,
-                        bool actions = false, double slack = 0, bool expert = false) {
-  config.lookahead = lookahead;
-  config.lookahead_expert = expert;
-  config.lookahead_actions = actions;
-  config.lookahead_actions_slack = slack;
-  config.lookahead_depth = depth;
-  config.lookahead_rollout = rollout;
+// ms per greedy action of an untrained agent acting with `config`'s
+// look-ahead (act_lookahead.h) on env's 9-object scene: what the look-ahead
+// adds to the evaluator's and the bridge's steps (twin builds, slides,
+// policy passes).
+double lookahead_act_ms(const SlideEnv& env, ObservationBuilder& obs,
+                        const PerObjectTd3Config& config, const AppConfig& app) {
   PerObjectTd3Agent agent(obs.object_dim(), config, app.sim.primitive);
   AgentPolicy policy(agent, obs);
   const int acts = 20;
   const double t0 = cpu_seconds();
   for (int i = 0; i < acts; ++i) policy.act(env);
   return 1e3 * (cpu_seconds() - t0) / acts;
+}
+
+// `c`'s networks, acting by value over `candidates` objects searched `depth`
+// slides deep, each scored after `rollout` greedy twin steps.
+PerObjectTd3Config by_value(PerObjectTd3Config c, int candidates, int depth, int rollout) {
+  c.lookahead = candidates;
+  c.lookahead_value = true;
+  c.lookahead_actions = false;
+  c.lookahead_expert = false;
+  c.lookahead_depth = depth;
+  c.lookahead_rollout = rollout;
+  return c;
+}
+
+// `c`'s networks, acting with the default look-ahead.
+PerObjectTd3Config default_act(PerObjectTd3Config c) {
+  const PerObjectTd3Config d;
+  c.lookahead = d.lookahead;
+  c.lookahead_value = d.lookahead_value;
+  c.lookahead_actions = d.lookahead_actions;
+  c.lookahead_actions_slack = d.lookahead_actions_slack;
+  c.lookahead_expert = d.lookahead_expert;
+  c.lookahead_depth = d.lookahead_depth;
+  c.lookahead_rollout = d.lookahead_rollout;
+  return c;
 }
 
 // A baseline through the Agent interface (observations inside update()).
@@ -175,15 +192,16 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   for (int i = 0; i < acts; ++i) policy.act(env);
   const double infer_us = 1e6 * (cpu_seconds() - a0) / acts;
   const double plan_us = plan_drag_us(env, app);
-  const double lookahead_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, 0, app);
-  const double depth2_ms = lookahead_act_ms(env, obs, oc, lookahead, 2, 0, app);
-  const double rollout5_ms = lookahead_act_ms(env, obs, oc, lookahead, 1, 5, app);
-  const double actions9_ms = lookahead_act_ms(env, obs, oc, 9, 1, 5, app, true);
-  const PerObjectTd3Config d;  // the default act's look-ahead
-  const double default_ms = lookahead_act_ms(env, obs, oc, d.lookahead, d.lookahead_depth, d.lookahead_rollout,
-                                             app, d.lookahead_actions, d.lookahead_actions_slack);
-  const double expert_ms = lookahead_act_ms(env, obs, oc, d.lookahead, d.lookahead_depth, d.lookahead_rollout,
-                                            app, d.lookahead_actions, d.lookahead_actions_slack, true);
+  const double lookahead_ms = lookahead_act_ms(env, obs, by_value(oc, lookahead, 1, 0), app);
+  const double depth2_ms = lookahead_act_ms(env, obs, by_value(oc, lookahead, 2, 0), app);
+  const double rollout5_ms = lookahead_act_ms(env, obs, by_value(oc, lookahead, 1, 5), app);
+  PerObjectTd3Config no_expert = default_act(oc);
+  no_expert.lookahead_expert = false;
+  PerObjectTd3Config fewest = no_expert;  // in estimated actions, the fewest alone
+  fewest.lookahead_actions_slack = 0;
+  const double actions9_ms = lookahead_act_ms(env, obs, fewest, app);
+  const double no_expert_ms = lookahead_act_ms(env, obs, no_expert, app);
+  const double default_ms = lookahead_act_ms(env, obs, default_act(oc), app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -196,16 +214,16 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("greedy action among 9 objects with the look-ahead by value (lookahead %d): %.1f ms CPU "
               "one slide per candidate, %.1f ms two slides deep, %.1f ms with the 5-step rollout; "
               "every object scored in estimated actions with the rollout (lookahead 9, "
-              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms, with the "
-              "expert's act a candidate too (lookahead_expert): %.1f ms\n",
-              lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms, d.lookahead, default_ms,
-              expert_ms);
+              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms, without "
+              "the expert's act a candidate (lookahead_expert off): %.1f ms\n",
+              lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms,
+              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f, "
-              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_expert_ms_n9\": %.1f}\n",
+              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_no_expert_ms_n9\": %.1f}\n",
               1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
-              rollout5_ms, actions9_ms, default_ms, expert_ms);
+              rollout5_ms, actions9_ms, default_ms, no_expert_ms);
   return 0;
 }
 

@@ -104,7 +104,7 @@ endif()
 if(TARGET flatslide_trainer)
   add_executable(step_tally step_tally.cc)
   target_link_libraries(step_tally PRIVATE flatslide_cli flatslide_trainer flatslide_algo
-    flatslide_expert flatslide_config flatslide_warnings)
+    flatslide_expert flatslide_config flatslide_weights flatslide_warnings)
   flatslide_help_test(step_tally)
   flatslide_bad_flag_test(step_tally --episodes abc)
 endif()

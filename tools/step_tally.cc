@@ -1,7 +1,9 @@
 // step_tally: what the steps of a policy's episodes did, by how the episodes
 // ended (the step limit above all): drags the guards clipped, short drags,
 // steps without progress, the same object slid again without progress,
-// graspable targets slid again, obstacles slid twice. See --help.
+// graspable targets slid again, obstacles slid twice, the scripted expert's
+// acts (the look-ahead's lookahead_expert candidate). See --help.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -16,6 +18,8 @@
 #include "flatslide/scene_file.h"
 #include "flatslide/step_tally.h"
 #include "flatslide/train_settings.h"
+#include "flatslide/weights_codec.h"
+#include "flatslide/weights_file.h"
 
 namespace flatslide {
 namespace {
@@ -23,6 +27,7 @@ namespace {
 struct Args {
   std::string config;
   std::string checkpoint;  // "" = the scripted expert
+  std::string weights;     // a weights file (weights_file.h) instead of a checkpoint
   std::string train_config;
   std::vector<std::string> suites = {"r9", "c9"};
   int episodes = 0;        // per suite, 0 = all
@@ -32,16 +37,20 @@ struct Args {
 
 constexpr const char* kDescription =
     "Greedy episodes of a trained agent (RUN/checkpoint, with the run's train.yaml or\n"
-    "--train-config) or of the scripted expert (no --checkpoint) on the suites\n"
+    "--train-config; or --weights FILE, with --train-config or deploy/config/train.yaml)\n"
+    "or of the scripted expert (neither) on the suites\n"
     "deploy/suites/<name>.yaml. For the episodes of each end (step_limit, success,\n"
     "fell) it counts steps: rejected, clipped by a guard (table or shove), clipped by\n"
     "reach, short drags, without progress (no target became graspable and the\n"
     "targets' summed goal distance fell by less than --progress-mm), the previous\n"
     "step's object again without progress, a graspable target slid, an obstacle\n"
-    "slid again. One line per suite and end, and a last JSON line.";
+    "slid again, the slide the scripted expert's act at the state (to 1 mm and 1 mrad:\n"
+    "the look-ahead's agent.lookahead_expert candidate won). One line per suite and\n"
+    "end, and a last JSON line.";
 
 void declare(cli::Parser& p, Args& a) {
   p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the agent; none: the scripted expert");
+  p.option("--weights", a.weights, "FILE", "the agent's acting networks instead (models/)");
   p.option("--train-config", a.train_config, "FILE", "the agent's settings")
       .shows_default("RUN/train.yaml");
   p.option("--suites", a.suites, "r9,c9,...", "suite names");
@@ -49,6 +58,18 @@ void declare(cli::Parser& p, Args& a) {
   p.option("--short-mm", a.short_mm, "MM", "a drag shorter is short").min(0);
   p.option("--progress-mm", a.progress_mm, "MM", "least progress of the targets").min(0);
   p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+}
+
+// Whether `slide` is the scripted expert's act at env's state, as the
+// look-ahead's expert candidate computes it (a fresh expert): to 1 mm and
+// 1 mrad, since the agent's action units round it; a proposal of the
+// networks' own lands this close by chance alone.
+bool is_expert_act(const SlideEnv& env, const SlideAction& slide) {
+  ScriptedExpert fresh;
+  fresh.begin_episode(env, 0);
+  const SlideAction e = fresh.act(env);
+  return e.object == slide.object && std::abs(e.distance - slide.distance) < 1e-3 &&
+         std::abs(std::remainder(e.angle - slide.angle, 2 * M_PI)) < 1e-3;
 }
 
 // One greedy episode of `agent` (or the expert when null) from `scene`.
@@ -61,8 +82,9 @@ void run_episode(SlideEnv& env, Agent* agent, ScriptedExpert& expert, const Scen
   while (!env.done()) {
     const AgentAction a = agent ? agent->act(env, Exploration{}, rng)
                                 : AgentAction{expert.act(env), std::nullopt};
+    const bool expert_act = !agent || (!a.press && is_expert_act(env, a.slide));
     const StepResult r = step_env(env, a);
-    tallier.observe(a.press ? -1 : a.slide.object, r);
+    tallier.observe(a.press ? -1 : a.slide.object, r, expert_act);
   }
   tallier.end(env.end());
 }
@@ -73,13 +95,14 @@ std::string counts_json(const std::string& key, const StepCounts& c) {
                 ", \"%s_episodes\": %lld, \"%s_steps\": %lld, \"%s_rejected\": %lld, "
                 "\"%s_guard_clipped\": %lld, \"%s_reach_clipped\": %lld, \"%s_short\": %lld, "
                 "\"%s_no_progress\": %lld, \"%s_repeat_no_progress\": %lld, "
-                "\"%s_graspable_target\": %lld, \"%s_obstacle_again\": %lld",
+                "\"%s_graspable_target\": %lld, \"%s_obstacle_again\": %lld, "
+                "\"%s_expert_act\": %lld",
                 key.c_str(), (long long)c.episodes, key.c_str(), (long long)c.steps, key.c_str(),
                 (long long)c.rejected, key.c_str(), (long long)c.guard_clipped, key.c_str(),
                 (long long)c.reach_clipped, key.c_str(), (long long)c.short_drags, key.c_str(),
                 (long long)c.no_progress, key.c_str(), (long long)c.repeat_no_progress,
                 key.c_str(), (long long)c.graspable_target, key.c_str(),
-                (long long)c.obstacle_again);
+                (long long)c.obstacle_again, key.c_str(), (long long)c.expert_act);
   return buf;
 }
 
@@ -88,24 +111,40 @@ void print_counts(const std::string& key, const StepCounts& c) {
   std::printf(
       "%s: %lld episodes, %lld steps (%.2f per episode); of the steps %% rejected %.1f, "
       "guard-clipped %.1f, reach-clipped %.1f, short %.1f, no progress %.1f, same object "
-      "again without progress %.1f, graspable target slid %.1f, obstacle slid again %.1f\n",
+      "again without progress %.1f, graspable target slid %.1f, obstacle slid again %.1f, "
+      "the expert's act %.1f\n",
       key.c_str(), (long long)c.episodes, (long long)c.steps,
       c.episodes > 0 ? double(c.steps) / double(c.episodes) : 0.0, 100 * c.rejected / n,
       100 * c.guard_clipped / n, 100 * c.reach_clipped / n, 100 * c.short_drags / n,
       100 * c.no_progress / n, 100 * c.repeat_no_progress / n, 100 * c.graspable_target / n,
-      100 * c.obstacle_again / n);
+      100 * c.obstacle_again / n, 100 * c.expert_act / n);
+}
+
+// The agent of --checkpoint or --weights; null: the scripted expert.
+std::unique_ptr<Agent> load_agent(const Args& a, const AppConfig& app) {
+  if (!a.weights.empty() && !a.checkpoint.empty()) {
+    throw std::invalid_argument("--weights and --checkpoint: give one of them");
+  }
+  if (a.weights.empty() && a.checkpoint.empty()) return nullptr;
+  const TrainSettings s =
+      a.weights.empty()
+          ? load_checkpoint_train_settings(a.checkpoint, a.train_config, "step_tally")
+          : load_train_settings(a.train_config.empty() ? default_train_settings_path()
+                                                       : a.train_config);
+  std::unique_ptr<Agent> agent =
+      make_agent(s.agent_config(), s.observation, app.sim.workspace, app.task, app.sim.primitive);
+  if (a.weights.empty()) {
+    agent->load(std::filesystem::path(a.checkpoint) / "agent");
+  } else {
+    unpack_weights(load_weights_file(a.weights), *agent);
+  }
+  return agent;
 }
 
 int run(const Args& a) {
   const StepTallyConfig tally{a.short_mm / 1000, a.progress_mm / 1000};
   const AppConfig app = load_app_config(a.config.empty() ? default_app_config_path() : a.config);
-  std::unique_ptr<Agent> agent;
-  if (!a.checkpoint.empty()) {
-    const TrainSettings s = load_checkpoint_train_settings(a.checkpoint, a.train_config, "step_tally");
-    agent = make_agent(s.agent_config(), s.observation, app.sim.workspace, app.task,
-                       app.sim.primitive);
-    agent->load(std::filesystem::path(a.checkpoint) / "agent");
-  }
+  const std::unique_ptr<Agent> agent = load_agent(a, app);
   ScriptedExpert expert;
   SlideEnv env({app.sim, app.task, app.reward});
   std::string json = std::string("{\"policy\": \"") + (agent ? "agent" : "expert") + "\"";

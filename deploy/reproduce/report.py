@@ -126,9 +126,9 @@ def refused_percent(runs):
     values = []
     for r in runs:
         ends = [r["table3"]["bridge"].get(f"ends_{s}") for s in ("r9", "c9")]
-        if all(ends) and sum(sum(e.values()) for e in ends):
-            values.append(100.0 * sum(e.get("refused", 0) for e in ends)
-                          / sum(sum(e.values()) for e in ends))
+        episodes = sum(sum(e.values()) for e in ends) if all(ends) else 0
+        if episodes:
+            values.append(100.0 * sum(e.get("refused", 0) for e in ends) / episodes)
     return values
 
 

@@ -38,6 +38,7 @@ struct EvaluatorProcess {
       PerObjectTd3Config& a = settings.train.agent;
       a.lookahead_rollout = 0;
       a.lookahead_actions = false;
+      a.lookahead_expert = false;
       a.lookahead = std::min(a.lookahead, 3);
     }
     return settings;

@@ -25,8 +25,8 @@ struct Rig {
     app.sim.primitive.keep_on_table = false;
     env_config = {app.sim, app.task, app.reward};
   }
-  PerObjectTd3Agent agent(int lookahead, bool by_value, int depth = 1, int rollout = 0,
-                          bool actions = false) const {
+  PerObjectTd3Config config(int lookahead, bool by_value, int depth = 1, int rollout = 0,
+                            bool actions = false) const {
     PerObjectTd3Config c;
     c.actor = {{32, 32}, {32}, false};
     c.critic = {{32, 32}, {32}, false};
@@ -36,8 +36,16 @@ struct Rig {
     c.lookahead_rollout = rollout;
     c.lookahead_actions = actions;
     c.lookahead_actions_slack = 0;  // the fewest actions alone
+    c.lookahead_expert = false;     // the agent's own candidates alone
     c.seed = 5;
+    return c;
+  }
+  PerObjectTd3Agent agent(const PerObjectTd3Config& c) const {
     return PerObjectTd3Agent(obs.object_dim(), c, app.sim.primitive);
+  }
+  PerObjectTd3Agent agent(int lookahead, bool by_value, int depth = 1, int rollout = 0,
+                          bool actions = false) const {
+    return agent(config(lookahead, by_value, depth, rollout, actions));
   }
   Scene scene(uint64_t seed) const {
     return random_scene(app.table, app.sim.workspace, app.scenes, 6, 2, seed);
@@ -77,6 +85,13 @@ std::vector<int> q_order(const ActionChoice& c) {
     if (!std::isnan(c.q[j])) order.push_back(static_cast<int>(j));
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return c.q[a] > c.q[b]; });
+  return order;
+}
+
+// The `n` objects of highest Q value, best first.
+std::vector<int> q_best(const ActionChoice& c, size_t n) {
+  std::vector<int> order = q_order(c);
+  if (order.size() > n) order.resize(n);
   return order;
 }
 
@@ -165,8 +180,7 @@ double value_at(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEn
 std::pair<int, double> searched(PerObjectTd3Agent& agent, ObservationBuilder& obs,
                                 const SlideEnv& env, const ActionChoice& c, int width, int depth,
                                 double gamma) {
-  std::vector<int> order = q_order(c);
-  if (order.size() > static_cast<size_t>(width)) order.resize(width);
+  const std::vector<int> order = q_best(c, static_cast<size_t>(width));
   std::pair<int, double> best{-1, -std::numeric_limits<double>::infinity()};
   for (int k : order) {
     SlideEnv fresh(env.config());
@@ -235,8 +249,7 @@ TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
   for (uint64_t seed = 1; seed <= 6; ++seed) {
     env.reset(rig.scene(seed));
     const ActionChoice c0 = choose(plain, rig.obs, env);
-    std::vector<int> order = q_order(c0);
-    if (order.size() > 3) order.resize(3);
+    const std::vector<int> order = q_best(c0, 3);
     int best = -1;
     double best_score = -std::numeric_limits<double>::infinity();
     for (int k : order) {
@@ -285,8 +298,7 @@ TEST(ActLookaheadTest, ActionsTakeTheFewestEstimatedActions) {
   for (uint64_t seed = 1; seed <= 8; ++seed) {
     env.reset(rig.scene(seed));
     const ActionChoice c0 = choose(plain, rig.obs, env);
-    std::vector<int> order = q_order(c0);
-    if (order.size() > 3) order.resize(3);
+    const std::vector<int> order = q_best(c0, 3);
     int best = -1;
     double fewest = std::numeric_limits<double>::infinity();
     for (int k : order) {
@@ -310,16 +322,15 @@ TEST(ActLookaheadTest, ActionsWithASlackTakeTheBestValueNearTheFewest) {
   Rig rig;
   PerObjectTd3Agent plain = rig.agent(0, true);
   PerObjectTd3Agent counting = rig.agent(3, true, 1, 3, true);
-  PerObjectTd3Config c = counting.config();
+  PerObjectTd3Config c = rig.config(3, true, 1, 3, true);
   c.lookahead_actions_slack = 1.0;
-  PerObjectTd3Agent slack(rig.obs.object_dim(), c, rig.app.sim.primitive);
+  PerObjectTd3Agent slack = rig.agent(c);
   SlideEnv env(rig.env_config);
   int differs = 0;
   for (uint64_t seed = 1; seed <= 8; ++seed) {
     env.reset(rig.scene(seed));
     const ActionChoice c0 = choose(plain, rig.obs, env);
-    std::vector<int> order = q_order(c0);
-    if (order.size() > 3) order.resize(3);
+    const std::vector<int> order = q_best(c0, 3);
     std::vector<std::pair<double, double>> scores;  // actions, value
     int success = -1;
     for (int k : order) {
@@ -351,9 +362,9 @@ TEST(ActLookaheadTest, ActionsWithASlackTakeTheBestValueNearTheFewest) {
 TEST(ActLookaheadTest, TheExpertsActJoinsTheCandidates) {
   Rig rig;
   PerObjectTd3Agent plain = rig.agent(0, true);
-  PerObjectTd3Config c = rig.agent(1, true, 1, 3, true).config();
+  PerObjectTd3Config c = rig.config(1, true, 1, 3, true);
   c.lookahead_expert = true;
-  PerObjectTd3Agent joined(rig.obs.object_dim(), c, rig.app.sim.primitive);
+  PerObjectTd3Agent joined = rig.agent(c);
   SlideEnv env(rig.env_config);
   int expert_won = 0;
   for (uint64_t seed = 1; seed <= 8; ++seed) {

@@ -84,6 +84,17 @@ TEST(StepTally, ClippedShortAndRejectedDragsAreCountedApart) {
   EXPECT_EQ(c.repeat_no_progress, 1);
 }
 
+TEST(StepTally, TheExpertsActsAreCountedWhereTheCallerSaysSo) {
+  StepTallier t;
+  t.begin(status(0.3, false));
+  t.observe(0, step(0.2, false), /*expert_act=*/true);
+  t.observe(1, step(0.2, false));
+  t.observe(0, step(0.1, false), /*expert_act=*/true);
+  t.end(EpisodeEnd::kSuccess);
+  EXPECT_EQ(t.tally().of(EpisodeEnd::kSuccess).expert_act, 2);
+  EXPECT_EQ(t.tally().of(EpisodeEnd::kSuccess).steps, 3);
+}
+
 TEST(StepTally, EpisodesOfOneEndAddUp) {
   StepTallier t;
   for (int e = 0; e < 3; ++e) {

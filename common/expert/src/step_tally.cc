@@ -13,6 +13,7 @@ void StepCounts::add(const StepCounts& o) {
   repeat_no_progress += o.repeat_no_progress;
   graspable_target += o.graspable_target;
   obstacle_again += o.obstacle_again;
+  expert_act += o.expert_act;
 }
 
 double target_potential(const TaskStatus& status) {
@@ -39,9 +40,10 @@ void StepTallier::begin(const TaskStatus& start) {
   slides_.assign(start.objects.size(), 0);
 }
 
-void StepTallier::observe(int slid, const StepResult& r) {
+void StepTallier::observe(int slid, const StepResult& r, bool expert_act) {
   StepCounts& c = episode_;
   ++c.steps;
+  if (expert_act) ++c.expert_act;
   const PrimitiveReport& p = r.primitive;
   if (!p.executed) ++c.rejected;
   if (p.executed && (p.table_clipped || p.shove_clipped)) ++c.guard_clipped;

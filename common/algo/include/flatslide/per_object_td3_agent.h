@@ -165,15 +165,17 @@ struct PerObjectTd3Config {
   // actions, with lookahead_actions: every candidate within this many
   // estimated actions of the fewest competes by value instead (the
   // by-value score of lookahead_value, from the same rollout); 0 = the
-  // fewest estimated actions alone. 1, with 9 candidates: on two seeds'
-  // weights fewer actions on r9, c6 and c9 than by value with 3, and fewer
-  // step limits than the fewest actions alone, whose step-limit episodes
-  // slid the same obstacles back and forth (docs/learning.md).
-  double lookahead_actions_slack = 1;
+  // fewest estimated actions alone. 0.5, with the expert's act a candidate:
+  // fewer actions at nine objects than 1 and fewer step limits than 0, whose
+  // step-limit episodes slid the same obstacles back and forth
+  // (docs/learning.md).
+  double lookahead_actions_slack = 0.5;
   // On: the scripted expert's act at the state (flatslide/expert.h: poses,
   // shapes and the task, its own one-step simulation) joins the candidates,
-  // scored as they are.
-  bool lookahead_expert = false;
+  // scored as they are. On: on two seeds' weights fewer actions on all six
+  // suites and no fewer successes, for a quarter more time per act
+  // (docs/learning.md); tools/step_tally counts how often it wins.
+  bool lookahead_expert = true;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of

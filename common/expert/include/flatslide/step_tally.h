@@ -33,6 +33,7 @@ struct StepCounts {
   int64_t repeat_no_progress = 0; // the previous step's object again, and no progress
   int64_t graspable_target = 0;   // slid a target that was graspable already
   int64_t obstacle_again = 0;     // slid a non-target slid before in the episode
+  int64_t expert_act = 0;         // the slide was the scripted expert's act at that state
   void add(const StepCounts& o);
 };
 
@@ -47,8 +48,9 @@ class StepTallier {
   explicit StepTallier(StepTallyConfig config = {}) : config_(config) {}
   // Before an episode's first step: the status after reset.
   void begin(const TaskStatus& start);
-  // One step: the slid object (-1: a press or nothing slidable) and its result.
-  void observe(int slid, const StepResult& result);
+  // One step: the slid object (-1: a press or nothing slidable), its result,
+  // and whether the slide was the scripted expert's act at that state.
+  void observe(int slid, const StepResult& result, bool expert_act = false);
   // After the last step: the episode's counts go to its end's entry.
   void end(EpisodeEnd end);
   const StepTally& tally() const { return tally_; }
