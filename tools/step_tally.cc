@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flatslide/agent.h"
@@ -90,20 +91,23 @@ void run_episode(SlideEnv& env, Agent* agent, ScriptedExpert& expert, const Scen
 }
 
 std::string counts_json(const std::string& key, const StepCounts& c) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf),
-                ", \"%s_episodes\": %lld, \"%s_steps\": %lld, \"%s_rejected\": %lld, "
-                "\"%s_guard_clipped\": %lld, \"%s_reach_clipped\": %lld, \"%s_short\": %lld, "
-                "\"%s_no_progress\": %lld, \"%s_repeat_no_progress\": %lld, "
-                "\"%s_graspable_target\": %lld, \"%s_obstacle_again\": %lld, "
-                "\"%s_expert_act\": %lld",
-                key.c_str(), (long long)c.episodes, key.c_str(), (long long)c.steps, key.c_str(),
-                (long long)c.rejected, key.c_str(), (long long)c.guard_clipped, key.c_str(),
-                (long long)c.reach_clipped, key.c_str(), (long long)c.short_drags, key.c_str(),
-                (long long)c.no_progress, key.c_str(), (long long)c.repeat_no_progress,
-                key.c_str(), (long long)c.graspable_target, key.c_str(),
-                (long long)c.obstacle_again, key.c_str(), (long long)c.expert_act);
-  return buf;
+  const std::pair<const char*, int64_t> fields[] = {
+      {"episodes", c.episodes},
+      {"steps", c.steps},
+      {"rejected", c.rejected},
+      {"guard_clipped", c.guard_clipped},
+      {"reach_clipped", c.reach_clipped},
+      {"short", c.short_drags},
+      {"no_progress", c.no_progress},
+      {"repeat_no_progress", c.repeat_no_progress},
+      {"graspable_target", c.graspable_target},
+      {"obstacle_again", c.obstacle_again},
+      {"expert_act", c.expert_act}};
+  std::string out;
+  for (const auto& [name, value] : fields) {
+    out += ", \"" + key + "_" + name + "\": " + std::to_string(value);
+  }
+  return out;
 }
 
 void print_counts(const std::string& key, const StepCounts& c) {
