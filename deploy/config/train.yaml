@@ -73,7 +73,7 @@ agent:                           # the learner; TD3 settings below serve every a
   lookahead_depth: 1             # slides, ours, by value: 1 scores r + gamma max Q1(s'); d > 1 searches the best lookahead candidates d slides deep (lookahead^d slides per act)
   lookahead_rollout: 5           # steps, ours: each candidate is scored over this many greedy twin steps after its slide (by value: their return, then V; in actions: the least j + h(s_j)) (0 = where the slide ends alone; the actors never look ahead, cluster.yaml actor.lookahead)
   lookahead_actions: true        # bool, ours: score candidates in estimated actions (1 + least j + h(s_j) over the rollout, h the expert's cost-to-go) instead of by value
-  lookahead_actions_slack: 0.5   # actions, with lookahead_actions: candidates within this many estimated actions of the fewest compete by value (0 = the fewest alone)
+  lookahead_actions_slack: 0.25  # actions, with lookahead_actions: candidates within this many estimated actions of the fewest compete by value (0 = the fewest alone)
   lookahead_expert: true         # bool, ours: the scripted expert's act at the state joins the look-ahead's candidates, scored as they are
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead

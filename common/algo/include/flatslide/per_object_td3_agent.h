@@ -165,11 +165,11 @@ struct PerObjectTd3Config {
   // actions, with lookahead_actions: every candidate within this many
   // estimated actions of the fewest competes by value instead (the
   // by-value score of lookahead_value, from the same rollout); 0 = the
-  // fewest estimated actions alone. 0.5, with the expert's act a candidate:
-  // fewer actions at nine objects than 1 and fewer step limits than 0, whose
-  // step-limit episodes slid the same obstacles back and forth
-  // (docs/learning.md).
-  double lookahead_actions_slack = 0.5;
+  // fewest estimated actions alone. 0.25, with the expert's act a candidate:
+  // fewer actions at six and nine objects than 0.5 and 1 and no more on any
+  // suite, and fewer step limits than 0, whose step-limit episodes slid the
+  // same obstacles back and forth (docs/learning.md).
+  double lookahead_actions_slack = 0.25;
   // On: the scripted expert's act at the state (flatslide/expert.h: poses,
   // shapes and the task, its own one-step simulation) joins the candidates,
   // scored as they are. On: on two seeds' weights fewer actions on all six
