@@ -166,9 +166,9 @@ struct PerObjectTd3Config {
   // estimated actions of the fewest competes by value instead (the
   // by-value score of lookahead_value, from the same rollout); 0 = the
   // fewest estimated actions alone. 0.25, with the expert's act a candidate:
-  // fewer actions at six and nine objects than 0.5 and 1 and no more on any
-  // suite, and fewer step limits than 0, whose step-limit episodes slid the
-  // same obstacles back and forth (docs/learning.md).
+  // fewer actions on r9, c6 and c9 than 0.5 and 1 (within 0.01 elsewhere),
+  // and fewer step limits than 0, whose step-limit episodes slid the same
+  // obstacles back and forth (docs/learning.md).
   double lookahead_actions_slack = 0.25;
   // On: the scripted expert's act at the state (flatslide/expert.h: poses,
   // shapes and the task, its own one-step simulation) joins the candidates,
