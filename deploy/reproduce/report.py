@@ -33,8 +33,22 @@ def matching(results, **want):
     return [r for r in results.values() if all(r[k] == v for k, v in want.items())]
 
 
+NO_SUCCESS = "no success"
+
+
 def cell(runs, key):
-    return spread([r["eval"][key] for r in runs if key in r["eval"]])
+    """The key's spread over the runs that have it; a mean over successful
+    episodes leaves out runs with none (evaluate writes 0 for them)."""
+    have = [r for r in runs if key in r["eval"]]
+    if key.startswith("actions_success_"):
+        suite = key[len("actions_success_"):]
+        succeeded = [r for r in have if r["eval"].get(f"success_{suite}", 0) > 0]
+        if have and not succeeded:
+            return NO_SUCCESS
+        if len(succeeded) < len(have):
+            return (f"{spread([r['eval'][key] for r in succeeded])} "
+                    f"({len(succeeded)} of {len(have)} seeds had a success)")
+    return spread([r["eval"][key] for r in have])
 
 
 def header(results, planned, title):

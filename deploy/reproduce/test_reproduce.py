@@ -179,6 +179,16 @@ class ReportTest(unittest.TestCase):
         self.assertIn("| P-DQN | - [23.5] | - | - | - | - [11.9] | - | - | - |", t3)
         self.assertIn("Runs done: 2 of 12 planned", t3)
 
+    def test_a_mean_over_successful_episodes_leaves_out_runs_without_one(self):
+        runs = [result(Run("ours", "paper", 9, 1, True, True), 0, 1.0),
+                result(Run("ours", "paper", 9, 2, True, True), 10, 7.0)]
+        runs[0]["eval"]["actions_success_r9"] = 0.0  # what evaluate writes with no success
+        self.assertEqual(report.cell(runs, "actions_success_r9"),
+                         "6.0 (1 of 2 seeds had a success)")
+        self.assertEqual(report.cell(runs[:1], "actions_success_r9"), "no success")
+        self.assertEqual(report.cell(runs, "actions_r9"), "4.0 ±3.0 (n=2)")
+        self.assertEqual(report.cell([], "actions_success_r9"), "-")
+
 
 if __name__ == "__main__":
     if len(sys.argv) > 1 and not sys.argv[1].startswith("-"):
