@@ -103,6 +103,8 @@ PerObjectTd3Config default_act(PerObjectTd3Config c) {
   c.lookahead_expert = d.lookahead_expert;
   c.lookahead_depth = d.lookahead_depth;
   c.lookahead_rollout = d.lookahead_rollout;
+  c.lookahead_refine_d = d.lookahead_refine_d;
+  c.lookahead_refine_theta = d.lookahead_refine_theta;
   return c;
 }
 
@@ -195,13 +197,17 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   const double lookahead_ms = lookahead_act_ms(env, obs, by_value(oc, lookahead, 1, 0), app);
   const double depth2_ms = lookahead_act_ms(env, obs, by_value(oc, lookahead, 2, 0), app);
   const double rollout5_ms = lookahead_act_ms(env, obs, by_value(oc, lookahead, 1, 5), app);
-  PerObjectTd3Config no_expert = default_act(oc);
+  PerObjectTd3Config no_refine = default_act(oc);  // the chosen slide as proposed
+  no_refine.lookahead_refine_d.clear();
+  no_refine.lookahead_refine_theta.clear();
+  PerObjectTd3Config no_expert = no_refine;
   no_expert.lookahead_expert = false;
   PerObjectTd3Config fewest = no_expert;  // in estimated actions, the fewest alone
   fewest.lookahead_actions_slack = 0;
   const double actions9_ms = lookahead_act_ms(env, obs, fewest, app);
   const double no_expert_ms = lookahead_act_ms(env, obs, no_expert, app);
   const double default_ms = lookahead_act_ms(env, obs, default_act(oc), app);
+  const double no_refine_ms = lookahead_act_ms(env, obs, no_refine, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -214,16 +220,19 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   std::printf("greedy action among 9 objects with the look-ahead by value (lookahead %d): %.1f ms CPU "
               "one slide per candidate, %.1f ms two slides deep, %.1f ms with the 5-step rollout; "
               "every object scored in estimated actions with the rollout (lookahead 9, "
-              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms, without "
-              "the expert's act a candidate (lookahead_expert off): %.1f ms\n",
+              "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms; without "
+              "the chosen slide's refinements (lookahead_refine_d, lookahead_refine_theta empty) "
+              "and without the expert's act a candidate (lookahead_expert off): %.1f ms; without "
+              "the refinements alone: %.1f ms\n",
               lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms,
-              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms);
+              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms, no_refine_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f, "
-              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_no_expert_ms_n9\": %.1f}\n",
+              "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_no_expert_ms_n9\": %.1f, "
+              "\"act_no_refine_ms_n9\": %.1f}\n",
               1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
-              rollout5_ms, actions9_ms, default_ms, no_expert_ms);
+              rollout5_ms, actions9_ms, default_ms, no_expert_ms, no_refine_ms);
   return 0;
 }
 

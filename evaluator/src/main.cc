@@ -39,6 +39,8 @@ struct EvaluatorProcess {
       a.lookahead_rollout = 0;
       a.lookahead_actions = false;
       a.lookahead_expert = false;
+      a.lookahead_refine_d.clear();
+      a.lookahead_refine_theta.clear();
       a.lookahead = std::min(a.lookahead, 3);
     }
     return settings;

@@ -4,6 +4,7 @@
 // untrained agent's proposals often drop objects (table guard off).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -37,6 +38,8 @@ struct Rig {
     c.lookahead_actions = actions;
     c.lookahead_actions_slack = 0;  // the fewest actions alone
     c.lookahead_expert = false;     // the agent's own candidates alone
+    c.lookahead_refine_d.clear();   // ... as the agent proposes them
+    c.lookahead_refine_theta.clear();
     c.seed = 5;
     return c;
   }
@@ -393,6 +396,42 @@ TEST(ActLookaheadTest, TheExpertsActJoinsTheCandidates) {
     expert_won += got.a_d == by_expert.a_d && got.object == by_expert.object ? 1 : 0;
   }
   EXPECT_GT(expert_won, 0) << "the expert's act never won";
+}
+
+// lookahead_refine_d: the chosen candidate's a_d moved by +-0.3 joins the
+// candidates (here the best object by Q1, in estimated actions); on some
+// scene a refinement wins.
+TEST(ActLookaheadTest, RefinementsOfTheChosenSlideCompeteWithIt) {
+  Rig rig;
+  PerObjectTd3Agent plain = rig.agent(0, true);
+  PerObjectTd3Config c = rig.config(1, true, 1, 3, true);
+  c.lookahead_refine_d = {0.3};
+  PerObjectTd3Agent refined = rig.agent(c);
+  SlideEnv env(rig.env_config);
+  int refinement_won = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    env.reset(rig.scene(seed));
+    const ActionChoice c0 = choose(plain, rig.obs, env);
+    ActionChoice best = c0;
+    double fewest = std::numeric_limits<double>::infinity();
+    for (const float offset : {0.f, 0.3f, -0.3f}) {
+      ActionChoice candidate = c0;
+      candidate.a_d = std::clamp(c0.a_d + offset, -1.f, 1.f);
+      SlideEnv fresh(env.config());
+      fresh.reset(env.save());
+      const StepResult r = fresh.step(plain.to_slide(candidate));
+      const double actions = brute_actions(plain, rig.obs, fresh, r, 3);
+      if (r.end == EpisodeEnd::kSuccess) { best = candidate; break; }
+      if (actions < fewest) { best = candidate; fewest = actions; }
+      if (offset == 0.f && !std::isfinite(actions)) break;  // nothing to refine
+    }
+    const ActionChoice got = choose(refined, rig.obs, env);
+    ASSERT_EQ(got.object, best.object) << "scene " << seed;
+    ASSERT_EQ(got.a_d, best.a_d) << "scene " << seed;
+    ASSERT_EQ(got.a_theta, best.a_theta) << "scene " << seed;
+    refinement_won += got.a_d != c0.a_d ? 1 : 0;
+  }
+  EXPECT_GT(refinement_won, 0) << "no refinement ever won";
 }
 
 TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {

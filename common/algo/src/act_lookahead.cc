@@ -7,6 +7,7 @@
 
 #include "flatslide/act_veto.h"
 #include "flatslide/expert.h"
+#include "td3_math.h"
 
 namespace flatslide {
 namespace {
@@ -197,24 +198,89 @@ Best by_value_within(const std::vector<Outcome>& tried, const Best& fewest, doub
   return out;
 }
 
+// The pick among outcomes scored by value or in actions: a success at once
+// (the first), else the highest score (ties: the first tried), within the
+// actions' slack by value.
+Best pick(const std::vector<Outcome>& tried, const PerObjectTd3Config& c) {
+  Best best;
+  for (size_t i = 0; i < tried.size(); ++i) {
+    const int index = static_cast<int>(i);
+    if (tried[i].success) return Best{index, tried[i].score};
+    if (tried[i].score > best.score) best = Best{index, tried[i].score};
+  }
+  const bool slack = c.lookahead_actions && c.lookahead_actions_slack > 0;
+  return slack ? by_value_within(tried, best, c.lookahead_actions_slack) : best;
+}
+
+// Appends the outcome of each of `candidates` slid from `at` to `tried`,
+// stopping after a simulated success.
+void try_each(Search& s, const SimState& at, const std::vector<ActionChoice>& candidates, int depth,
+              int budget, std::vector<Outcome>& tried) {
+  for (const ActionChoice& candidate : candidates) {
+    tried.push_back(try_slide(s, at, candidate, depth, budget));
+    if (tried.back().success) return;
+  }
+}
+
 // The best of `candidates`, each slid from `at`; a simulated success ends
 // the search at once.
 Best best_of(Search& s, const SimState& at, const std::vector<ActionChoice>& candidates, int depth,
              int budget) {
   const PerObjectTd3Config& c = s.agent.config();
-  const bool by_value = c.lookahead_value || c.lookahead_actions;
-  Best best;
-  std::vector<Outcome> tried;
+  if (c.lookahead_value || c.lookahead_actions) {
+    std::vector<Outcome> tried;
+    try_each(s, at, candidates, depth, budget, tried);
+    return pick(tried, c);
+  }
   for (size_t i = 0; i < candidates.size(); ++i) {
     const Outcome o = try_slide(s, at, candidates[i], depth, budget);
-    const int index = static_cast<int>(i);
-    if (o.success) return Best{index, o.score};
-    if (!by_value && o.acceptable) return Best{index, 0.0};
-    if (by_value && o.score > best.score) best = Best{index, o.score};
-    tried.push_back(o);
+    if (o.success || o.acceptable) return Best{static_cast<int>(i), o.success ? o.score : 0.0};
   }
-  const bool slack = c.lookahead_actions && c.lookahead_actions_slack > 0;
-  return slack ? by_value_within(tried, best, c.lookahead_actions_slack) : best;
+  return Best{};
+}
+
+// {0, +-offsets...}.
+std::vector<float> with_signs(const std::vector<double>& offsets) {
+  std::vector<float> out{0.f};
+  for (double o : offsets) {
+    out.push_back(float(o));
+    out.push_back(float(-o));
+  }
+  return out;
+}
+
+// PerObjectTd3Config::lookahead_refine_d: `base` with its action moved by
+// every pair of offsets but (0, 0), a_d clamped to [-1, 1], a_theta wrapped.
+std::vector<ActionChoice> refinements_of(const ActionChoice& base, const PerObjectTd3Config& c) {
+  std::vector<ActionChoice> out;
+  for (float d : with_signs(c.lookahead_refine_d)) {
+    for (float t : with_signs(c.lookahead_refine_theta)) {
+      if (d == 0.f && t == 0.f) continue;
+      ActionChoice v = base;
+      v.a_d = std::clamp(base.a_d + d, -1.f, 1.f);
+      v.a_theta = td3::wrap_unit(base.a_theta + t);
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+// The look-ahead in estimated actions with the chosen candidate refined
+// (lookahead_refine_d): the candidates, then the chosen one's refinements
+// unless a candidate already succeeded, all picked from together.
+// `candidates` gains the refinements tried.
+Best refined_best_of(Search& s, const SimState& at, std::vector<ActionChoice>& candidates,
+                     int budget) {
+  const PerObjectTd3Config& c = s.agent.config();
+  std::vector<Outcome> tried;
+  try_each(s, at, candidates, 1, budget, tried);
+  const Best first = pick(tried, c);
+  if (first.index < 0 || tried.back().success) return first;
+  const std::vector<ActionChoice> more =
+      refinements_of(candidates[static_cast<size_t>(first.index)], c);
+  candidates.insert(candidates.end(), more.begin(), more.end());
+  try_each(s, at, more, 1, budget, tried);
+  return pick(tried, c);
 }
 
 // The scripted expert's act at `env`'s state as one more candidate (its
@@ -238,7 +304,10 @@ void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEn
   const int budget = env.config().task.max_steps - env.steps();
   std::vector<ActionChoice> candidates = candidates_of(choice, c.lookahead);
   if (c.lookahead_expert) candidates.push_back(expert_candidate(agent, env, choice));
-  const Best best = best_of(s, env.save(), candidates, depth, budget);
+  const bool refine = c.lookahead_actions &&
+                      !(c.lookahead_refine_d.empty() && c.lookahead_refine_theta.empty());
+  const Best best = refine ? refined_best_of(s, env.save(), candidates, budget)
+                           : best_of(s, env.save(), candidates, depth, budget);
   if (best.index >= 0) choice = candidates[static_cast<size_t>(best.index)];
 }
 

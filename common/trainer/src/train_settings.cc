@@ -143,6 +143,8 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("lookahead_actions", a.lookahead_actions);
   r.read("lookahead_actions_slack", a.lookahead_actions_slack, closed(0, 15));
   r.read("lookahead_expert", a.lookahead_expert);
+  read_offsets(r, "lookahead_refine_d", a.lookahead_refine_d);
+  read_offsets(r, "lookahead_refine_theta", a.lookahead_refine_theta);
   r.read("margin_weight", a.margin_weight, closed(0, 100));
   r.read("margin", a.margin, closed(0, 100));
   r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
@@ -302,6 +304,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  lookahead_actions: " << (a.lookahead_actions ? "true" : "false")
     << "\n  lookahead_actions_slack: " << d(a.lookahead_actions_slack)
     << "\n  lookahead_expert: " << (a.lookahead_expert ? "true" : "false")
+    << "\n  lookahead_refine_d: " << offsets_text(a.lookahead_refine_d)
+    << "\n  lookahead_refine_theta: " << offsets_text(a.lookahead_refine_theta)
     << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
     << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions

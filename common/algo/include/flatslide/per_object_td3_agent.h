@@ -176,6 +176,18 @@ struct PerObjectTd3Config {
   // suites and no fewer successes, for a quarter more time per act
   // (docs/learning.md); tools/step_tally counts how often it wins.
   bool lookahead_expert = true;
+  // Action units, with lookahead_actions (both empty = off): once the
+  // candidates are scored, the chosen one's (a_d, a_theta) moved by every
+  // pair of {0, +-lookahead_refine_d...} x {0, +-lookahead_refine_theta...}
+  // but (0, 0) (a_d clamped, a_theta wrapped) is scored as the candidates
+  // are and competes with them. Why: the look-ahead picks the object, but
+  // each object's slide is the policy's single proposal, whose distance or
+  // direction may fall just short of what the rollout rewards. 0.15 (about
+  // 1 cm of d) and 0.05 (9 degrees): fewer actions at nine objects on both
+  // seeds' weights than without, and than 0.15 and 0.3 on d alone, for
+  // eight more rollouts per act (docs/learning.md).
+  std::vector<double> lookahead_refine_d{0.15};
+  std::vector<double> lookahead_refine_theta{0.05};
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
