@@ -291,6 +291,27 @@ double brute_actions(PerObjectTd3Agent& plain, ObservationBuilder& obs, SlideEnv
   return 1 + best;
 }
 
+// Of `candidates`, each slid in a fresh copy of `env`: the first that
+// succeeds, else the fewest brute_actions (the first of those tied), with
+// its estimate (infinite: every one dropped something).
+struct Fewest {
+  ActionChoice choice;
+  double actions = std::numeric_limits<double>::infinity();
+};
+Fewest fewest_of(PerObjectTd3Agent& plain, ObservationBuilder& obs, const SlideEnv& env,
+                 const std::vector<ActionChoice>& candidates) {
+  Fewest out{candidates.front()};
+  for (const ActionChoice& candidate : candidates) {
+    SlideEnv fresh(env.config());
+    fresh.reset(env.save());
+    const StepResult r = fresh.step(plain.to_slide(candidate));
+    const double actions = brute_actions(plain, obs, fresh, r, 3);
+    if (r.end == EpisodeEnd::kSuccess) return Fewest{candidate, actions};
+    if (actions < out.actions) out = Fewest{candidate, actions};
+  }
+  return out;
+}
+
 TEST(ActLookaheadTest, ActionsTakeTheFewestEstimatedActions) {
   Rig rig;
   PerObjectTd3Agent plain = rig.agent(0, true);
@@ -379,16 +400,7 @@ TEST(ActLookaheadTest, TheExpertsActJoinsTheCandidates) {
     ActionChoice by_expert = c0;
     by_expert.object = e.object;
     plain.encode(e.distance, e.angle, by_expert.a_d, by_expert.a_theta);
-    ActionChoice best = c0;
-    double fewest = std::numeric_limits<double>::infinity();
-    for (const ActionChoice& candidate : {c0, by_expert}) {
-      SlideEnv fresh(env.config());
-      fresh.reset(env.save());
-      const StepResult r = fresh.step(plain.to_slide(candidate));
-      const double actions = brute_actions(plain, rig.obs, fresh, r, 3);
-      if (r.end == EpisodeEnd::kSuccess) { best = candidate; break; }
-      if (actions < fewest) { best = candidate; fewest = actions; }
-    }
+    const ActionChoice best = fewest_of(plain, rig.obs, env, {c0, by_expert}).choice;
     const ActionChoice got = choose(joined, rig.obs, env);
     ASSERT_EQ(got.object, best.object) << "scene " << seed;
     ASSERT_EQ(got.a_d, best.a_d) << "scene " << seed;
@@ -412,19 +424,14 @@ TEST(ActLookaheadTest, RefinementsOfTheChosenSlideCompeteWithIt) {
   for (uint64_t seed = 1; seed <= 8; ++seed) {
     env.reset(rig.scene(seed));
     const ActionChoice c0 = choose(plain, rig.obs, env);
-    ActionChoice best = c0;
-    double fewest = std::numeric_limits<double>::infinity();
-    for (const float offset : {0.f, 0.3f, -0.3f}) {
-      ActionChoice candidate = c0;
-      candidate.a_d = std::clamp(c0.a_d + offset, -1.f, 1.f);
-      SlideEnv fresh(env.config());
-      fresh.reset(env.save());
-      const StepResult r = fresh.step(plain.to_slide(candidate));
-      const double actions = brute_actions(plain, rig.obs, fresh, r, 3);
-      if (r.end == EpisodeEnd::kSuccess) { best = candidate; break; }
-      if (actions < fewest) { best = candidate; fewest = actions; }
-      if (offset == 0.f && !std::isfinite(actions)) break;  // nothing to refine
+    std::vector<ActionChoice> slides{c0};
+    for (const float offset : {0.3f, -0.3f}) {
+      slides.push_back(c0);
+      slides.back().a_d = std::clamp(c0.a_d + offset, -1.f, 1.f);
     }
+    // A chosen slide that drops something has nothing to refine.
+    const bool lost = !std::isfinite(fewest_of(plain, rig.obs, env, {c0}).actions);
+    const ActionChoice best = lost ? c0 : fewest_of(plain, rig.obs, env, slides).choice;
     const ActionChoice got = choose(refined, rig.obs, env);
     ASSERT_EQ(got.object, best.object) << "scene " << seed;
     ASSERT_EQ(got.a_d, best.a_d) << "scene " << seed;

@@ -239,22 +239,12 @@ Best best_of(Search& s, const SimState& at, const std::vector<ActionChoice>& can
   return Best{};
 }
 
-// {0, +-offsets...}.
-std::vector<float> with_signs(const std::vector<double>& offsets) {
-  std::vector<float> out{0.f};
-  for (double o : offsets) {
-    out.push_back(float(o));
-    out.push_back(float(-o));
-  }
-  return out;
-}
-
 // PerObjectTd3Config::lookahead_refine_d: `base` with its action moved by
 // every pair of offsets but (0, 0), a_d clamped to [-1, 1], a_theta wrapped.
 std::vector<ActionChoice> refinements_of(const ActionChoice& base, const PerObjectTd3Config& c) {
   std::vector<ActionChoice> out;
-  for (float d : with_signs(c.lookahead_refine_d)) {
-    for (float t : with_signs(c.lookahead_refine_theta)) {
+  for (float d : td3::with_signs(c.lookahead_refine_d)) {
+    for (float t : td3::with_signs(c.lookahead_refine_theta)) {
       if (d == 0.f && t == 0.f) continue;
       ActionChoice v = base;
       v.a_d = std::clamp(base.a_d + d, -1.f, 1.f);

@@ -8,14 +8,14 @@
 #include "flatslide/behaviour_clone.h"
 #include "flatslide/observation.h"
 #include "flatslide/random.h"
+#include "td3_math.h"
 
 namespace flatslide {
 
+using td3::wrap_unit;
+
 namespace {
 constexpr int kActionDim = 2;  // (a_d, a_theta)
-
-// Wraps an angle in action units (theta / pi) into [-1, 1).
-float wrap_unit(float a) { return a - 2.0f * std::floor((a + 1.0f) / 2.0f); }
 
 std::vector<int> all_columns(int n) {
   std::vector<int> q(n);
@@ -99,23 +99,11 @@ ActionChoice PerObjectTd3Agent::act(const float* x, int n, const Exploration& ex
   return c;
 }
 
-namespace {
-// {0, +-o for o in offsets}, in action units.
-std::vector<float> symmetric(const std::vector<double>& offsets) {
-  std::vector<float> s = {0.0f};
-  for (double o : offsets) {
-    s.push_back(float(o));
-    s.push_back(float(-o));
-  }
-  return s;
-}
-}  // namespace
-
 void PerObjectTd3Agent::search_around(const nn::CRef<float>& x, const std::vector<int>& offsets,
                               const std::vector<int>& slidable, nn::Mat<float>& a,
                               std::vector<float>& score) {
-  const std::vector<float> sd = symmetric(config_.search_d);
-  const std::vector<float> st = symmetric(config_.search_theta);
+  const std::vector<float> sd = td3::with_signs(config_.search_d);
+  const std::vector<float> st = td3::with_signs(config_.search_theta);
   const int per = static_cast<int>(sd.size() * st.size());
   const int count = per * static_cast<int>(slidable.size());
   query_.clear();

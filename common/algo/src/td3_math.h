@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "flatslide/nn/optim.h"
 #include "flatslide/nn/sequential.h"
@@ -24,6 +25,16 @@ inline constexpr float kPi = std::numbers::pi_v<float>;
 
 // An angle in action units (theta / pi) wrapped into [-1, 1).
 inline float wrap_unit(float a) { return a - 2.0f * std::floor((a + 1.0f) / 2.0f); }
+
+// {0, +-o for o in offsets}, in action units (the search and refinement grids).
+inline std::vector<float> with_signs(const std::vector<double>& offsets) {
+  std::vector<float> out{0.f};
+  for (double o : offsets) {
+    out.push_back(float(o));
+    out.push_back(float(-o));
+  }
+  return out;
+}
 
 inline float to_unit_distance(const PrimitiveConfig& b, double d) {
   const double span = b.d_max - b.d_min;
