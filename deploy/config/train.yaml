@@ -76,7 +76,7 @@ agent:                           # the learner; TD3 settings below serve every a
   lookahead_actions_slack: 0.25  # actions, with lookahead_actions: candidates within this many estimated actions of the fewest compete by value (0 = the fewest alone)
   lookahead_expert: true         # bool, ours: the scripted expert's act at the state joins the look-ahead's candidates, scored as they are
   lookahead_refine_d: [0.15]     # action units, ours, with lookahead_actions: the chosen slide's a_d moved by 0 and +-these ...
-  lookahead_refine_theta: [0.05] # action units (x pi rad): ... and a_theta by 0 and +-these (but both 0) compete with the candidates ([] and [] = off)
+  lookahead_refine_theta: [0.05, 0.1] # action units (x pi rad): ... and a_theta by 0 and +-these (but both 0) compete with the candidates ([] and [] = off)
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead
   bc_demo_unfiltered: true       # bool, ours: demonstration rows are cloned without the Q filter of bc_weight

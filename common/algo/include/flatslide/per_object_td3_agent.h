@@ -183,11 +183,11 @@ struct PerObjectTd3Config {
   // are and competes with them. Why: the look-ahead picks the object, but
   // each object's slide is the policy's single proposal, whose distance or
   // direction may fall just short of what the rollout rewards. 0.15 (about
-  // 1 cm of d) and 0.05 (9 degrees): fewer actions at nine objects on both
-  // seeds' weights than without, and than 0.15 and 0.3 on d alone, for
-  // eight more rollouts per act (docs/learning.md).
+  // 1 cm of d) and 0.05, 0.1 (9, 18 degrees): fewer actions at nine objects
+  // on both seeds' weights than without, than theta 0.05 alone, and than d
+  // 0.15 and 0.3 alone, for fourteen more rollouts per act (docs/learning.md).
   std::vector<double> lookahead_refine_d{0.15};
-  std::vector<double> lookahead_refine_theta{0.05};
+  std::vector<double> lookahead_refine_theta{0.05, 0.1};
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
