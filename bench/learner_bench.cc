@@ -105,6 +105,8 @@ PerObjectTd3Config default_act(PerObjectTd3Config c) {
   c.lookahead_rollout = d.lookahead_rollout;
   c.lookahead_refine_d = d.lookahead_refine_d;
   c.lookahead_refine_theta = d.lookahead_refine_theta;
+  c.lookahead_refine_rounds = d.lookahead_refine_rounds;
+  c.lookahead_refine_top = d.lookahead_refine_top;
   return c;
 }
 

@@ -255,22 +255,71 @@ std::vector<ActionChoice> refinements_of(const ActionChoice& base, const PerObje
   return out;
 }
 
+bool same_slide(const ActionChoice& a, const ActionChoice& b) {
+  constexpr float kSameUnits = 1e-5f;  // action units: float sums of the offsets
+  return a.object == b.object && std::abs(a.a_d - b.a_d) < kSameUnits &&
+         std::abs(td3::wrap_unit(a.a_theta - b.a_theta)) < kSameUnits;
+}
+
+// refinements_of(base) less the slides already in `tried`.
+std::vector<ActionChoice> untried_refinements_of(const ActionChoice& base,
+                                                 const std::vector<ActionChoice>& tried,
+                                                 const PerObjectTd3Config& c) {
+  std::vector<ActionChoice> out;
+  for (const ActionChoice& v : refinements_of(base, c)) {
+    const auto same = [&v](const ActionChoice& t) { return same_slide(v, t); };
+    if (std::none_of(tried.begin(), tried.end(), same)) out.push_back(v);
+  }
+  return out;
+}
+
+// The chosen one and, with lookahead_refine_top n, the next n - 1 of
+// fewest estimated actions (no slide that drops something), best first.
+std::vector<size_t> to_refine(const std::vector<Outcome>& tried, const Best& chosen,
+                              const PerObjectTd3Config& c) {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < tried.size(); ++i) {
+    if (i != size_t(chosen.index) && std::isfinite(tried[i].score)) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&tried](size_t a, size_t b) { return tried[a].score > tried[b].score; });
+  order.resize(std::min(order.size(), size_t(std::max(c.lookahead_refine_top - 1, 0))));
+  order.insert(order.begin(), size_t(chosen.index));
+  return order;
+}
+
 // The look-ahead in estimated actions with the chosen candidate refined
-// (lookahead_refine_d): the candidates, then the chosen one's refinements
-// unless a candidate already succeeded, all picked from together.
+// (lookahead_refine_d): the candidates, then the refinements of the chosen
+// one (and the next lookahead_refine_top - 1) unless a candidate already
+// succeeded, all picked from together; while a refinement wins, its own
+// untried refinements join, for at most lookahead_refine_rounds rounds.
 // `candidates` gains the refinements tried.
 Best refined_best_of(Search& s, const SimState& at, std::vector<ActionChoice>& candidates,
                      int budget) {
   const PerObjectTd3Config& c = s.agent.config();
   std::vector<Outcome> tried;
   try_each(s, at, candidates, 1, budget, tried);
-  const Best first = pick(tried, c);
-  if (first.index < 0 || tried.back().success) return first;
-  const std::vector<ActionChoice> more =
-      refinements_of(candidates[static_cast<size_t>(first.index)], c);
-  candidates.insert(candidates.end(), more.begin(), more.end());
-  try_each(s, at, more, 1, budget, tried);
-  return pick(tried, c);
+  Best best = pick(tried, c);
+  size_t newest = 0;  // the first index of the last round's slides
+  for (int round = 0; round < c.lookahead_refine_rounds; ++round) {
+    if (best.index < 0 || tried.back().success) break;
+    if (round > 0 && static_cast<size_t>(best.index) < newest) break;  // no refinement won
+    std::vector<ActionChoice> more;
+    const std::vector<size_t> bases =
+        round == 0 ? to_refine(tried, best, c) : std::vector<size_t>{size_t(best.index)};
+    for (size_t b : bases) {
+      std::vector<ActionChoice> known = candidates;
+      known.insert(known.end(), more.begin(), more.end());
+      const std::vector<ActionChoice> around = untried_refinements_of(candidates[b], known, c);
+      more.insert(more.end(), around.begin(), around.end());
+    }
+    if (more.empty()) break;
+    newest = candidates.size();
+    candidates.insert(candidates.end(), more.begin(), more.end());
+    try_each(s, at, more, 1, budget, tried);
+    best = pick(tried, c);
+  }
+  return best;
 }
 
 // The scripted expert's act at `env`'s state as one more candidate (its

@@ -145,6 +145,8 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   r.read("lookahead_expert", a.lookahead_expert);
   read_offsets(r, "lookahead_refine_d", a.lookahead_refine_d);
   read_offsets(r, "lookahead_refine_theta", a.lookahead_refine_theta);
+  r.read("lookahead_refine_rounds", a.lookahead_refine_rounds, 1, 16);
+  r.read("lookahead_refine_top", a.lookahead_refine_top, 1, 64);
   r.read("margin_weight", a.margin_weight, closed(0, 100));
   r.read("margin", a.margin, closed(0, 100));
   r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
@@ -306,6 +308,8 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  lookahead_expert: " << (a.lookahead_expert ? "true" : "false")
     << "\n  lookahead_refine_d: " << offsets_text(a.lookahead_refine_d)
     << "\n  lookahead_refine_theta: " << offsets_text(a.lookahead_refine_theta)
+    << "\n  lookahead_refine_rounds: " << a.lookahead_refine_rounds
+    << "\n  lookahead_refine_top: " << a.lookahead_refine_top
     << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
     << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions
