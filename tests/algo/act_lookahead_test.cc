@@ -9,69 +9,19 @@
 #include <limits>
 #include <utility>
 
-#include "flatslide/act_lookahead.h"
 #include "flatslide/act_veto.h"
-#include "flatslide/app_config.h"
-#include "flatslide/expert.h"
-#include "flatslide/scenegen.h"
+#include "lookahead_rig.h"
 
 namespace flatslide {
 namespace {
 
-struct Rig {
-  AppConfig app;
-  EnvConfig env_config;
-  ObservationBuilder obs{ObservationConfig{}, app.sim.workspace, app.task};
-  Rig() {
-    app.sim.primitive.keep_on_table = false;
-    env_config = {app.sim, app.task, app.reward};
-  }
-  PerObjectTd3Config config(int lookahead, bool by_value, int depth = 1, int rollout = 0,
-                            bool actions = false) const {
-    PerObjectTd3Config c;
-    c.actor = {{32, 32}, {32}, false};
-    c.critic = {{32, 32}, {32}, false};
-    c.lookahead = lookahead;
-    c.lookahead_value = by_value;
-    c.lookahead_depth = depth;
-    c.lookahead_rollout = rollout;
-    c.lookahead_actions = actions;
-    c.lookahead_actions_slack = 0;  // the fewest actions alone
-    c.lookahead_expert = false;     // the agent's own candidates alone
-    c.lookahead_refine_d.clear();   // ... as the agent proposes them
-    c.lookahead_refine_theta.clear();
-    c.seed = 5;
-    return c;
-  }
-  PerObjectTd3Agent agent(const PerObjectTd3Config& c) const {
-    return PerObjectTd3Agent(obs.object_dim(), c, app.sim.primitive);
-  }
-  PerObjectTd3Agent agent(int lookahead, bool by_value, int depth = 1, int rollout = 0,
-                          bool actions = false) const {
-    return agent(config(lookahead, by_value, depth, rollout, actions));
-  }
-  Scene scene(uint64_t seed) const {
-    return random_scene(app.table, app.sim.workspace, app.scenes, 6, 2, seed);
-  }
-};
-
-ActionChoice choose(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
-                    Exploration explore = {}, uint64_t seed = 3) {
-  std::mt19937_64 rng(seed);
-  std::vector<float> columns;
-  return choose_action(agent, obs, env, explore, rng, columns);
-}
-
-// Object k's proposal of `c` slid once from env's state in a fresh env.
-StepResult slide_of(const SlideEnv& env, const PerObjectTd3Agent& agent, const ActionChoice& c,
-                    int k, SlideEnv& fresh) {
-  ActionChoice one = c;
-  one.object = k;
-  one.a_d = c.proposals[2 * k];
-  one.a_theta = c.proposals[2 * k + 1];
-  fresh.reset(env.save());
-  return fresh.step(agent.to_slide(one));
-}
+using testing::brute_actions;
+using testing::choose;
+using testing::fewest_of;
+using testing::q_best;
+using testing::q_order;
+using testing::Rig;
+using testing::slide_of;
 
 bool acceptable(const SlideEnv& env, const StepResult& r, int k) {
   const Pose2& a = env.states()[k].pose;
@@ -79,23 +29,6 @@ bool acceptable(const SlideEnv& env, const StepResult& r, int k) {
   return r.end == EpisodeEnd::kSuccess ||
          (r.primitive.executed && !r.primitive.unstable && !r.status.any_fell &&
           std::hypot(b.x - a.x, b.y - a.y) >= 0.001);
-}
-
-// Objects with a Q value, best first.
-std::vector<int> q_order(const ActionChoice& c) {
-  std::vector<int> order;
-  for (size_t j = 0; j < c.q.size(); ++j) {
-    if (!std::isnan(c.q[j])) order.push_back(static_cast<int>(j));
-  }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return c.q[a] > c.q[b]; });
-  return order;
-}
-
-// The `n` objects of highest Q value, best first.
-std::vector<int> q_best(const ActionChoice& c, size_t n) {
-  std::vector<int> order = q_order(c);
-  if (order.size() > n) order.resize(n);
-  return order;
 }
 
 TEST(ActLookaheadTest, OffIsTheAgentsAct) {
@@ -268,51 +201,6 @@ TEST(ActLookaheadTest, RolloutScoresByTheGreedyReturnAfterTheSlide) {
   EXPECT_GT(differs, 0) << "the rollout chose as V(s') alone on every scene";
 }
 
-// lookahead_actions with rollout 3: each candidate scored by 1 + the least
-// j + h(s_j) over the greedy steps after it (a fall ends them; a success at
-// step j is j), h the expert's cost-to-go; a slide that drops something
-// never wins; the fewest estimated actions win.
-double brute_actions(PerObjectTd3Agent& plain, ObservationBuilder& obs, SlideEnv& fresh,
-                     const StepResult& first, int rollout) {
-  if (first.status.any_fell || first.primitive.unstable || !first.primitive.executed) {
-    return std::numeric_limits<double>::infinity();
-  }
-  if (first.end == EpisodeEnd::kSuccess) return 1;
-  double best = expert_cost_to_go(fresh);
-  for (int j = 1; j <= rollout && !first.done(); ++j) {
-    const ActionChoice a = choose(plain, obs, fresh);
-    if (a.object < 0) break;
-    const StepResult r = fresh.step(plain.to_slide(a));
-    if (r.status.any_fell || r.primitive.unstable) break;
-    if (r.end == EpisodeEnd::kSuccess) { best = std::min(best, double(j)); break; }
-    best = std::min(best, j + expert_cost_to_go(fresh));
-    if (r.done()) break;
-  }
-  return 1 + best;
-}
-
-// Of `candidates`, each slid in a fresh copy of `env`: the first that
-// succeeds, else the fewest brute_actions (the first of those tied), with
-// its estimate (infinite: every one dropped something).
-struct Fewest {
-  ActionChoice choice;
-  double actions = std::numeric_limits<double>::infinity();
-  bool success = false;
-};
-Fewest fewest_of(PerObjectTd3Agent& plain, ObservationBuilder& obs, const SlideEnv& env,
-                 const std::vector<ActionChoice>& candidates) {
-  Fewest out{candidates.front()};
-  for (const ActionChoice& candidate : candidates) {
-    SlideEnv fresh(env.config());
-    fresh.reset(env.save());
-    const StepResult r = fresh.step(plain.to_slide(candidate));
-    const double actions = brute_actions(plain, obs, fresh, r, 3);
-    if (r.end == EpisodeEnd::kSuccess) return Fewest{candidate, actions, true};
-    if (actions < out.actions) out = Fewest{candidate, actions};
-  }
-  return out;
-}
-
 TEST(ActLookaheadTest, ActionsTakeTheFewestEstimatedActions) {
   Rig rig;
   PerObjectTd3Agent plain = rig.agent(0, true);
@@ -409,141 +297,6 @@ TEST(ActLookaheadTest, TheExpertsActJoinsTheCandidates) {
     expert_won += got.a_d == by_expert.a_d && got.object == by_expert.object ? 1 : 0;
   }
   EXPECT_GT(expert_won, 0) << "the expert's act never won";
-}
-
-// lookahead_refine_d: the chosen candidate's a_d moved by +-0.3 joins the
-// candidates (here the best object by Q1, in estimated actions); on some
-// scene a refinement wins.
-TEST(ActLookaheadTest, RefinementsOfTheChosenSlideCompeteWithIt) {
-  Rig rig;
-  PerObjectTd3Agent plain = rig.agent(0, true);
-  PerObjectTd3Config c = rig.config(1, true, 1, 3, true);
-  c.lookahead_refine_d = {0.3};
-  PerObjectTd3Agent refined = rig.agent(c);
-  SlideEnv env(rig.env_config);
-  int refinement_won = 0;
-  for (uint64_t seed = 1; seed <= 8; ++seed) {
-    env.reset(rig.scene(seed));
-    const ActionChoice c0 = choose(plain, rig.obs, env);
-    std::vector<ActionChoice> slides{c0};
-    for (const float offset : {0.3f, -0.3f}) {
-      slides.push_back(c0);
-      slides.back().a_d = std::clamp(c0.a_d + offset, -1.f, 1.f);
-    }
-    // A chosen slide that drops something has nothing to refine.
-    const bool lost = !std::isfinite(fewest_of(plain, rig.obs, env, {c0}).actions);
-    const ActionChoice best = lost ? c0 : fewest_of(plain, rig.obs, env, slides).choice;
-    const ActionChoice got = choose(refined, rig.obs, env);
-    ASSERT_EQ(got.object, best.object) << "scene " << seed;
-    ASSERT_EQ(got.a_d, best.a_d) << "scene " << seed;
-    ASSERT_EQ(got.a_theta, best.a_theta) << "scene " << seed;
-    refinement_won += got.a_d != c0.a_d ? 1 : 0;
-  }
-  EXPECT_GT(refinement_won, 0) << "no refinement ever won";
-}
-
-// `slides` plus `w`'s a_d moved by +-offset (clamped) where not among them.
-void add_untried(std::vector<ActionChoice>& slides, const ActionChoice& w, float offset) {
-  for (const float o : {offset, -offset}) {
-    ActionChoice v = w;
-    v.a_d = std::clamp(w.a_d + o, -1.f, 1.f);
-    bool seen = false;
-    for (const ActionChoice& t : slides) {
-      seen = seen || (t.object == v.object && std::abs(t.a_d - v.a_d) < 1e-5f);
-    }
-    if (!seen) slides.push_back(v);
-  }
-}
-
-// lookahead_refine_rounds 2: when a refinement of the chosen slide wins
-// (a_d moved by +-0.3), its own untried refinements join; the choice is the
-// fewest of all the slides so tried, simulated independently; on some scene
-// the second round's slide wins.
-TEST(ActLookaheadTest, ARefinementThatWinsIsRefinedAgain) {
-  Rig rig;
-  PerObjectTd3Agent plain = rig.agent(0, true);
-  PerObjectTd3Config c = rig.config(1, true, 1, 3, true);
-  c.lookahead_refine_d = {0.3};
-  c.lookahead_refine_theta = {};
-  c.lookahead_refine_rounds = 2;
-  PerObjectTd3Agent refined = rig.agent(c);
-  SlideEnv env(rig.env_config);
-  int second_round_won = 0;
-  for (uint64_t seed = 1; seed <= 8; ++seed) {
-    env.reset(rig.scene(seed));
-    const ActionChoice c0 = choose(plain, rig.obs, env);
-    std::vector<ActionChoice> slides{c0};
-    add_untried(slides, c0, 0.3f);
-    const size_t first_round = slides.size();
-    const bool lost = !std::isfinite(fewest_of(plain, rig.obs, env, {c0}).actions);
-    Fewest best = lost ? Fewest{c0} : fewest_of(plain, rig.obs, env, slides);
-    if (!lost && !best.success && best.choice.a_d != c0.a_d) {
-      add_untried(slides, best.choice, 0.3f);
-      best = fewest_of(plain, rig.obs, env, slides);
-    }
-    const ActionChoice got = choose(refined, rig.obs, env);
-    ASSERT_EQ(got.object, best.choice.object) << "scene " << seed;
-    ASSERT_EQ(got.a_d, best.choice.a_d) << "scene " << seed;
-    for (size_t i = first_round; i < slides.size(); ++i) {
-      second_round_won += got.a_d == slides[i].a_d ? 1 : 0;
-    }
-  }
-  EXPECT_GT(second_round_won, 0) << "no second round's refinement ever won";
-}
-
-// lookahead_refine_top 2: the candidate of second fewest estimated actions
-// is refined too (a_d moved by +-0.3; here the 3 best objects by Q1); the
-// choice is the fewest of all the slides, simulated independently; on some
-// scene (the 11th of these) a refinement of the second wins.
-TEST(ActLookaheadTest, TheNextBestCandidateIsRefinedToo) {
-  Rig rig;
-  PerObjectTd3Agent plain = rig.agent(0, true);
-  PerObjectTd3Config c = rig.config(3, true, 1, 3, true);
-  c.lookahead_refine_d = {0.3};
-  c.lookahead_refine_theta = {};
-  c.lookahead_refine_top = 2;
-  PerObjectTd3Agent refined = rig.agent(c);
-  SlideEnv env(rig.env_config);
-  int second_won = 0;
-  for (uint64_t seed = 1; seed <= 12; ++seed) {
-    env.reset(rig.scene(seed));
-    const ActionChoice c0 = choose(plain, rig.obs, env);
-    std::vector<ActionChoice> slides;
-    for (int k : q_best(c0, 3)) {
-      slides.push_back(c0);
-      slides.back().object = k;
-      slides.back().a_d = c0.proposals[2 * k];
-      slides.back().a_theta = c0.proposals[2 * k + 1];
-    }
-    bool succeeded = false;
-    std::vector<double> actions;  // of each candidate slid, up to a success
-    for (const ActionChoice& s : slides) {
-      const Fewest f = fewest_of(plain, rig.obs, env, {s});
-      actions.push_back(f.actions);
-      if (f.success) { succeeded = true; break; }
-    }
-    std::vector<size_t> order;  // the candidates of finite estimate, fewest first
-    for (size_t i = 0; i < actions.size(); ++i) {
-      if (std::isfinite(actions[i])) order.push_back(i);
-    }
-    std::stable_sort(order.begin(), order.end(),
-                     [&actions](size_t a, size_t b) { return actions[a] < actions[b]; });
-    size_t second_from = slides.size();
-    if (!succeeded && !order.empty()) {
-      add_untried(slides, slides[order[0]], 0.3f);
-      second_from = slides.size();
-      if (order.size() > 1) add_untried(slides, slides[order[1]], 0.3f);
-    }
-    const bool none = order.empty() && !succeeded;  // every candidate dropped something
-    const ActionChoice want = none ? c0 : fewest_of(plain, rig.obs, env, slides).choice;
-    const ActionChoice got = choose(refined, rig.obs, env);
-    ASSERT_EQ(got.object, want.object) << "scene " << seed;
-    ASSERT_EQ(got.a_d, want.a_d) << "scene " << seed;
-    for (size_t i = second_from; i < slides.size(); ++i) {
-      second_won += got.object == slides[i].object && got.a_d == slides[i].a_d ? 1 : 0;
-    }
-  }
-  EXPECT_GT(second_won, 0) << "no refinement of the second candidate ever won";
 }
 
 TEST(ActLookaheadTest, AnExploringActIsTheAgentsOwn) {

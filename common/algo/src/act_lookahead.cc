@@ -304,18 +304,17 @@ Best refined_best_of(Search& s, const SimState& at, std::vector<ActionChoice>& c
   for (int round = 0; round < c.lookahead_refine_rounds; ++round) {
     if (best.index < 0 || tried.back().success) break;
     if (round > 0 && static_cast<size_t>(best.index) < newest) break;  // no refinement won
-    std::vector<ActionChoice> more;
+    const size_t first = candidates.size();
     const std::vector<size_t> bases =
         round == 0 ? to_refine(tried, best, c) : std::vector<size_t>{size_t(best.index)};
     for (size_t b : bases) {
-      std::vector<ActionChoice> known = candidates;
-      known.insert(known.end(), more.begin(), more.end());
-      const std::vector<ActionChoice> around = untried_refinements_of(candidates[b], known, c);
-      more.insert(more.end(), around.begin(), around.end());
+      const std::vector<ActionChoice> around = untried_refinements_of(candidates[b], candidates, c);
+      candidates.insert(candidates.end(), around.begin(), around.end());
     }
-    if (more.empty()) break;
-    newest = candidates.size();
-    candidates.insert(candidates.end(), more.begin(), more.end());
+    if (candidates.size() == first) break;
+    newest = first;
+    const std::vector<ActionChoice> more(candidates.begin() + std::ptrdiff_t(first),
+                                         candidates.end());
     try_each(s, at, more, 1, budget, tried);
     best = pick(tried, c);
   }
