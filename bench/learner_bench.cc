@@ -210,6 +210,10 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   const double no_expert_ms = lookahead_act_ms(env, obs, no_expert, app);
   const double default_ms = lookahead_act_ms(env, obs, default_act(oc), app);
   const double no_refine_ms = lookahead_act_ms(env, obs, no_refine, app);
+  PerObjectTd3Config one_round = default_act(oc);  // the chosen slide's refinements alone
+  one_round.lookahead_refine_rounds = 1;
+  one_round.lookahead_refine_top = 1;
+  const double one_round_ms = lookahead_act_ms(env, obs, one_round, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -225,16 +229,17 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
               "lookahead_actions): %.1f ms; the default act (agent.lookahead %d): %.1f ms; without "
               "the chosen slide's refinements (lookahead_refine_d, lookahead_refine_theta empty) "
               "and without the expert's act a candidate (lookahead_expert off): %.1f ms; without "
-              "the refinements alone: %.1f ms\n",
+              "the refinements alone: %.1f ms; one round of refinements of the chosen slide alone "
+              "(lookahead_refine_rounds 1, lookahead_refine_top 1): %.1f ms\n",
               lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms,
-              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms, no_refine_ms);
+              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms, no_refine_ms, one_round_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f, "
               "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_no_expert_ms_n9\": %.1f, "
-              "\"act_no_refine_ms_n9\": %.1f}\n",
+              "\"act_no_refine_ms_n9\": %.1f, \"act_one_round_ms_n9\": %.1f}\n",
               1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
-              rollout5_ms, actions9_ms, default_ms, no_expert_ms, no_refine_ms);
+              rollout5_ms, actions9_ms, default_ms, no_expert_ms, no_refine_ms, one_round_ms);
   return 0;
 }
 

@@ -39,6 +39,8 @@ struct Rig {
     c.lookahead_expert = false;     // the agent's own candidates alone
     c.lookahead_refine_d.clear();   // ... as the agent proposes them
     c.lookahead_refine_theta.clear();
+    c.lookahead_refine_rounds = 1;  // with refinements: the chosen slide's, once
+    c.lookahead_refine_top = 1;
     c.seed = 5;
     return c;
   }

@@ -191,15 +191,14 @@ struct PerObjectTd3Config {
   // With the refinements: while the last round's winner is a refinement,
   // its own untried refinements join, for at most this many rounds (1: the
   // chosen candidate's alone), a local search at the rollout's cost per
-  // round. 1: three rounds alone bought c9 0.03 actions on two seeds' weights
-  // (docs/learning.md); with lookahead_refine_top 2 more, whose other five
-  // suites are not yet measured.
-  int lookahead_refine_rounds = 1;
+  // round. 3 with lookahead_refine_top 2: fewer or as many actions on all
+  // six suites on both seeds' weights, c9 6.57 -> 6.47 on their mean;
+  // three rounds alone bought c9 0.02 (docs/learning.md).
+  int lookahead_refine_rounds = 3;
   // With the refinements: the first round refines the chosen candidate and
-  // the next this many - 1 of fewest estimated actions (1: the chosen alone;
-  // 2 with three rounds: c9 6.57 -> 6.47 actions on the two-seed mean, its
-  // other five suites not yet measured).
-  int lookahead_refine_top = 1;
+  // the next this many - 1 of fewest estimated actions (1: the chosen alone).
+  // 2: with three rounds, as above.
+  int lookahead_refine_top = 2;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
