@@ -20,10 +20,10 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plan import TABLES, plan  # noqa: E402
 import report  # noqa: E402
+from progress import Progress, scoring_minutes  # noqa: E402
 from runner import Runner  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-EVAL_MIN = 6  # minutes to score one run (two suites of 100 episodes, two processes)
 
 
 def parse(argv):
@@ -75,24 +75,6 @@ def commit():
         return "unknown"
 
 
-class Progress:
-    """One line on stderr: which run, how far, the estimated time left."""
-
-    def __init__(self, runs, pending, budget_min):
-        self.runs, self.pending, self.budget_min = runs, pending, budget_min
-        self.index = 0
-
-    def __call__(self, run, phase, done_s, total_s):
-        left_runs = max(0, len(self.pending) - self.index - 1)
-        this_left = max(0.0, (total_s - done_s) / 60) + EVAL_MIN
-        eta_h = (this_left + left_runs * (self.budget_min + EVAL_MIN)) / 60
-        far = f" {done_s / 60:.1f}/{total_s / 60:.0f} min" if total_s else ""
-        sys.stderr.write(f"\rreproduce: run {self.index + 1}/{len(self.pending)} "
-                         f"({len(self.runs)} planned) {run.id}: {phase}{far}; "
-                         f"left about {eta_h:.1f} h\x1b[K")
-        sys.stderr.flush()
-
-
 def list_runs(runs, runner):
     for r in runs:
         state = ("done, Table 3 pending" if runner.needs_table3(r)
@@ -117,7 +99,7 @@ def main(argv):
             sys.exit(f"reproduce.sh: no planned run '{a.only}' (deploy/reproduce.sh list)")
         if a.max_runs:
             pending = pending[:a.max_runs]
-        progress = Progress(runs, pending, a.budget)
+        progress = Progress(runs, pending, a.budget, scoring_minutes(runner, runs))
         runner.progress = progress
         head = commit()
         for run in [r for r in runs if runner.needs_table3(r) and a.only in ("", r.id)]:
@@ -129,6 +111,7 @@ def main(argv):
             runner.run(run, head)
             sys.stderr.write(f"\nreproduce: {run.id} done in {(time.time() - began) / 60:.1f} min"
                              f" -> {runner.result_path(run)}\n")
+            progress.scoring = scoring_minutes(runner, runs)
             report.write(a.results, runs, tables)
     for path in report.write(a.results, runs, tables):
         print(path)

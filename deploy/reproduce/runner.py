@@ -180,7 +180,7 @@ class Runner:
         result["table3"] = self.through_bridge(run)
         write_atomically(self.result_path(run), json.dumps(result, indent=1) + "\n")
 
-    def finish(self, run, figures, commit, table3=None):
+    def finish(self, run, figures, commit, table3=None, score_min=None):
         run_dir = self.run_dir(run)
         counts = curves.final_counts(os.path.join(run_dir, "metrics.jsonl"))
         result = {"id": run.id, "method": run.method, "profile": run.profile,
@@ -193,6 +193,8 @@ class Runner:
                   "curve": curves.curve(run_dir, run.suites)}
         if table3 is not None:
             result["table3"] = table3
+        if score_min is not None:
+            result["score_min"] = round(score_min, 1)  # evaluate's suites and Table 3's bridge pass
         os.makedirs(os.path.dirname(self.result_path(run)), exist_ok=True)
         write_atomically(self.result_path(run), json.dumps(result, indent=1) + "\n")
 
@@ -201,9 +203,10 @@ class Runner:
         self.began = time.time()
         self.wall_before = read_int(os.path.join(self.run_dir(run), "wall_s"))
         self.train(run)
+        scoring_began = time.time()
         figures = self.evaluate(run)
         table3 = self.through_bridge(run) if self.bridge_episodes and run.objects == 9 else None
-        self.finish(run, figures, commit, table3)
+        self.finish(run, figures, commit, table3, (time.time() - scoring_began) / 60)
 
 
 def last_json(path):

@@ -2,6 +2,7 @@
 configs (read back by build/tools/check_config, as the processes read
 them), the curves, the tables and the figure from hand-made results.
 Run: python3 deploy/reproduce/test_reproduce.py BUILD_DIR (ctest does)."""
+import io
 import json
 import os
 import subprocess
@@ -14,6 +15,7 @@ import configs  # noqa: E402
 import curves  # noqa: E402
 import report  # noqa: E402
 from plan import Run, plan  # noqa: E402
+from progress import Progress, scoring_minutes  # noqa: E402
 from runner import Runner  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -188,6 +190,35 @@ class ReportTest(unittest.TestCase):
         self.assertEqual(report.cell(runs[:1], "actions_success_r9"), "no success")
         self.assertEqual(report.cell(runs, "actions_r9"), "4.0 ±3.0 (n=2)")
         self.assertEqual(report.cell([], "actions_success_r9"), "-")
+
+
+class ProgressTest(unittest.TestCase):
+    def test_time_left_counts_scoring_timed_by_finished_runs_of_the_same_kind(self):
+        timed = Run("pdqn", "paper", 9, 1, False, True)
+        untimed = Run("qtd3", "paper", 9, 1, False, True)  # finished before score_min
+        now = Run("mpdqn", "paper", 9, 1, False, True)
+        six, ours = Run("pdqn", "paper", 6, 1, False, True), Run("ours", "ours", 9, 1, True, True)
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "runs"))
+            for r, extra in ((timed, {"score_min": 2.0}), (untimed, {})):
+                with open(os.path.join(d, "runs", r.id + ".json"), "w") as f:
+                    json.dump(dict(result(r, 50, 9.0), **extra), f)
+            runner = Runner(ROOT, d, d, 1800, 2, 100, None)
+            planned = [timed, untimed, now, six, ours]
+            scoring = scoring_minutes(runner, planned)
+            self.assertEqual(scoring, {("paper", 9): 2.0})
+            out = io.StringIO()
+            progress = Progress(planned, [now, six, ours], 30, scoring, out=out)
+            hours, not_timed = progress.left(600, 1800)  # 20 min of training left, then scoring 2
+            self.assertAlmostEqual(hours, (20 + 2 + 30 + 30) / 60)
+            self.assertEqual(not_timed, 2)  # six objects, and our profile's default act
+            progress(now, "training", 600, 1800)
+            self.assertIn("run 1/3 (5 planned) mpdqn_paper_n9_noalg1_er_s1: training 10.0/30 min; "
+                          "left about 1.4 h and the scoring of 2 runs of kinds not yet timed",
+                          out.getvalue())
+            progress.index, progress.scoring = 2, {("ours", 9): 55.0}
+            self.assertEqual(progress.left(0, 1800), ((30 + 55) / 60, 0))
+            self.assertNotIn("not yet timed", progress.line(ours, "training", 0, 1800))
 
 
 if __name__ == "__main__":
