@@ -107,6 +107,7 @@ PerObjectTd3Config default_act(PerObjectTd3Config c) {
   c.lookahead_refine_theta = d.lookahead_refine_theta;
   c.lookahead_refine_rounds = d.lookahead_refine_rounds;
   c.lookahead_refine_top = d.lookahead_refine_top;
+  c.lookahead_cut = d.lookahead_cut;
   return c;
 }
 
@@ -214,6 +215,9 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
   one_round.lookahead_refine_rounds = 1;
   one_round.lookahead_refine_top = 1;
   const double one_round_ms = lookahead_act_ms(env, obs, one_round, app);
+  PerObjectTd3Config uncut = default_act(oc);  // every rollout run to its end
+  uncut.lookahead_cut = false;
+  const double uncut_ms = lookahead_act_ms(env, obs, uncut, app);
   const double per_update = (t_sample + t_build + t_update) / updates;
   std::printf("batch %d (%d as demonstrations), %d updates, object_dim %d, context %s, "
               "margin weight %g, buffer %zu transitions\n", batch, b.demo_rows, updates,
@@ -230,16 +234,19 @@ int run(int updates, int batch, bool context_max, double margin_weight, int demo
               "the chosen slide's refinements (lookahead_refine_d, lookahead_refine_theta empty) "
               "and without the expert's act a candidate (lookahead_expert off): %.1f ms; without "
               "the refinements alone: %.1f ms; one round of refinements of the chosen slide alone "
-              "(lookahead_refine_rounds 1, lookahead_refine_top 1): %.1f ms\n",
+              "(lookahead_refine_rounds 1, lookahead_refine_top 1): %.1f ms; the default act without "
+              "the cut (lookahead_cut off, the same choice): %.1f ms\n",
               lookahead, lookahead_ms, depth2_ms, rollout5_ms, actions9_ms,
-              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms, no_refine_ms, one_round_ms);
+              PerObjectTd3Config{}.lookahead, default_ms, no_expert_ms, no_refine_ms, one_round_ms,
+              uncut_ms);
   std::printf("{\"updates_per_s\": %.2f, \"samples_per_s\": %.1f, \"actor_infer_us_n9\": %.1f, "
               "\"plan_drag_us_n9\": %.2f, \"act_lookahead_ms_n9\": %.1f, "
               "\"act_lookahead_depth2_ms_n9\": %.1f, \"act_lookahead_rollout5_ms_n9\": %.1f, "
               "\"act_lookahead_actions9_ms_n9\": %.1f, \"act_default_ms_n9\": %.1f, \"act_no_expert_ms_n9\": %.1f, "
-              "\"act_no_refine_ms_n9\": %.1f, \"act_one_round_ms_n9\": %.1f}\n",
+              "\"act_no_refine_ms_n9\": %.1f, \"act_one_round_ms_n9\": %.1f, \"act_uncut_ms_n9\": %.1f}\n",
               1.0 / per_update, batch / per_update, infer_us, plan_us, lookahead_ms, depth2_ms,
-              rollout5_ms, actions9_ms, default_ms, no_expert_ms, no_refine_ms, one_round_ms);
+              rollout5_ms, actions9_ms, default_ms, no_expert_ms, no_refine_ms, one_round_ms,
+              uncut_ms);
   return 0;
 }
 

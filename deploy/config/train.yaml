@@ -79,6 +79,7 @@ agent:                           # the learner; TD3 settings below serve every a
   lookahead_refine_theta: [0.05, 0.1] # action units (x pi rad): ... and a_theta by 0 and +-these (but both 0) compete with the candidates ([] and [] = off)
   lookahead_refine_rounds: 3     # with the refinements: while a refinement wins, its own untried refinements join, at most this many rounds (1 = the chosen candidate's alone)
   lookahead_refine_top: 2        # with the refinements: the first round refines the chosen candidate and the next this many - 1 of fewest estimated actions
+  lookahead_cut: true            # bool, ours, in actions: stop a candidate's rollout once it can change no pick (exact: the same choice in fewer twin slides; off to measure it)
   margin_weight: 1               # ours: weight of the large-margin loss on the expert's choice of object, demonstration rows (0 = off, the paper's critic loss; flatslide/large_margin.h)
   margin: 0.5                    # Q units, ours: the margin by which the expert's object must lead
   bc_demo_unfiltered: true       # bool, ours: demonstration rows are cloned without the Q filter of bc_weight

@@ -68,6 +68,14 @@ TEST(ScriptedExpert, RejectsAConfigWithoutCandidates) {
   EXPECT_EQ(validate_expert_config(ExpertConfig{}), "");
 }
 
+// The look-ahead's cut reads the cost-to-go as never negative.
+TEST(ScriptedExpert, RejectsANegativeCost) {
+  ExpertConfig config;
+  config.blocker_cost = -0.5;
+  EXPECT_THROW(ScriptedExpert{config}, std::invalid_argument);
+  EXPECT_NE(validate_expert_config(config).find("blocker_cost"), std::string::npos);
+}
+
 TEST(RunEpisode, TakesNoActionOnASceneThatStartsSolved) {
   Scene scene;
   // 6 cm square with 1.5 cm (a quarter of it) past x_max: graspable at once.

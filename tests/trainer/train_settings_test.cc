@@ -80,6 +80,7 @@ TEST(TrainSettingsTest, DumpThenParseRoundTrips) {
   s.agent.lookahead_refine_theta = {};
   s.agent.lookahead_refine_rounds = 3;
   s.agent.lookahead_refine_top = 2;
+  s.agent.lookahead_cut = false;
   s.agent.veto_drag_m = 0.004;
   s.agent.veto_graspable = true;
   s.agent.margin_weight = 0.7;

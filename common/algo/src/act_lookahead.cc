@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -68,6 +69,7 @@ struct Search {
   ObservationBuilder& obs;
   SlideEnv& twin;
   std::vector<float>& columns;
+  LookaheadTally& tally;
 };
 
 // The `lookahead` objects of `choice` of highest Q1, each with its own
@@ -95,12 +97,16 @@ Best best_of(Search& s, const SimState& at, const std::vector<ActionChoice>& can
 // In actions (lookahead_actions): the least j + h(s_j) over those steps
 // (j = 0: the state itself); a fall or an unstable step ends the prefix,
 // a success at step j is worth j. Each is computed only where read.
+// In actions, the rollout is cut (`cut`, the rest unread) once 1 + the
+// fewest actions it can still reach would score under `cut_below`: steps
+// from j on cost at least j (h is never negative).
 struct Rollout {
   double value = 0;
   double actions = 0;
+  bool cut = false;
 };
 
-Rollout roll_out(Search& s, int left) {
+Rollout roll_out(Search& s, int left, double cut_below) {
   const PerObjectTd3Config& c = s.agent.config();
   const bool value = !c.lookahead_actions || c.lookahead_actions_slack > 0;
   bool counting = c.lookahead_actions;  // the action estimate's prefix is open
@@ -109,10 +115,17 @@ Rollout roll_out(Search& s, int left) {
   const int steps = std::min(c.lookahead_rollout, left);
   double scale = 1;
   for (int j = 1; j <= steps; ++j) {
+    const double reachable = counting ? std::min(out.actions, double(j)) : out.actions;
+    if (c.lookahead_actions && -1.0 - reachable < cut_below) {
+      out.cut = true;
+      ++s.tally.cut;
+      return out;
+    }
     if (!value && !(counting && out.actions > j)) return out;  // later steps cost at least j
     const ActionChoice a = greedy_choice(s.agent, s.obs, s.twin, s.columns);
     if (a.object < 0) return out;
     const StepResult r = s.twin.step(s.agent.to_slide(a));
+    ++s.tally.slides;
     out.value += scale * r.reward.total;
     scale *= c.lookahead_discount;
     if (counting && (r.status.any_fell || r.primitive.unstable)) {
@@ -138,15 +151,19 @@ struct Outcome {
   double value = 0;  // in actions with a slack: the by-value score
 };
 
+constexpr double kNoCut = -std::numeric_limits<double>::infinity();
+
 // Slides `candidate` from `start` in the twin, with `budget` steps of the
 // episode left counting this one; by value, scores the result by
 // `depth - 1` more levels of search (the rollout's value at the last level);
-// in actions, by 1 + the rollout's estimate.
+// in actions, by 1 + the rollout's estimate, or -inf once its rollout shows
+// it would score under `cut_below` (Rollout).
 Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidate, int depth,
-                  int budget) {
+                  int budget, double cut_below = kNoCut) {
   s.twin.reset(start);
   const ObjectState before = s.twin.states().at(candidate.object);
   const StepResult r = s.twin.step(s.agent.to_slide(candidate));
+  ++s.tally.slides;
   const ObjectState& after = r.states.at(candidate.object);
   Outcome o;
   o.success = r.end == EpisodeEnd::kSuccess;
@@ -159,7 +176,11 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
     o.score = lost ? -std::numeric_limits<double>::infinity() : -1.0;
     o.value = r.reward.total;
     if (lost || o.success) return o;
-    const Rollout after = roll_out(s, r.done() ? 0 : budget - 1);  // an end without success: h alone
+    const Rollout after = roll_out(s, r.done() ? 0 : budget - 1, cut_below);  // an end without success: h alone
+    if (after.cut) {
+      o.score = -std::numeric_limits<double>::infinity();
+      return o;
+    }
     o.score -= after.actions;
     o.value += c.lookahead_discount * after.value;
     return o;
@@ -170,7 +191,7 @@ Outcome try_slide(Search& s, const SimState& start, const ActionChoice& candidat
   if (r.done() || left <= 0) return o;
   double below = 0;
   if (depth <= 1) {
-    below = roll_out(s, left).value;
+    below = roll_out(s, left, kNoCut).value;
   } else {
     const SimState next = s.twin.save();
     const ActionChoice inner = greedy_choice(s.agent, s.obs, s.twin, s.columns);
@@ -212,12 +233,31 @@ Best pick(const std::vector<Outcome>& tried, const PerObjectTd3Config& c) {
   return slack ? by_value_within(tried, best, c.lookahead_actions_slack) : best;
 }
 
+// In actions with lookahead_cut: the score under which an outcome changes
+// no pick of `tried` and the outcomes to come (scores only rise): under the
+// `ranks`-th best score so far and more than the slack under the best, so
+// it is neither the fewest, nor within the slack, nor among the `ranks`
+// best (the bases to_refine takes); kNoCut until `ranks` scores are known.
+double cut_below(const std::vector<Outcome>& tried, int ranks, const PerObjectTd3Config& c) {
+  if (!c.lookahead_actions || !c.lookahead_cut) return kNoCut;
+  std::vector<double> scores;
+  for (const Outcome& o : tried) {
+    if (std::isfinite(o.score)) scores.push_back(o.score);
+  }
+  if (scores.size() < static_cast<size_t>(ranks)) return kNoCut;
+  std::sort(scores.begin(), scores.end(), std::greater<double>());
+  const double slack = c.lookahead_actions_slack > 0 ? c.lookahead_actions_slack : 0.0;
+  return std::min(scores.front() - slack, scores[static_cast<size_t>(ranks) - 1]);
+}
+
 // Appends the outcome of each of `candidates` slid from `at` to `tried`,
-// stopping after a simulated success.
+// stopping after a simulated success; in actions, an outcome that cannot
+// change the pick nor be among the `ranks` best is cut short (cut_below).
 void try_each(Search& s, const SimState& at, const std::vector<ActionChoice>& candidates, int depth,
-              int budget, std::vector<Outcome>& tried) {
+              int budget, std::vector<Outcome>& tried, int ranks = 1) {
+  const PerObjectTd3Config& c = s.agent.config();
   for (const ActionChoice& candidate : candidates) {
-    tried.push_back(try_slide(s, at, candidate, depth, budget));
+    tried.push_back(try_slide(s, at, candidate, depth, budget, cut_below(tried, ranks, c)));
     if (tried.back().success) return;
   }
 }
@@ -298,13 +338,11 @@ Best refined_best_of(Search& s, const SimState& at, std::vector<ActionChoice>& c
                      int budget) {
   const PerObjectTd3Config& c = s.agent.config();
   std::vector<Outcome> tried;
-  try_each(s, at, candidates, 1, budget, tried);
+  try_each(s, at, candidates, 1, budget, tried, std::max(c.lookahead_refine_top, 1));
   Best best = pick(tried, c);
-  size_t newest = 0;  // the first index of the last round's slides
   for (int round = 0; round < c.lookahead_refine_rounds; ++round) {
     if (best.index < 0 || tried.back().success) break;
-    if (round > 0 && static_cast<size_t>(best.index) < newest) break;  // no refinement won
-    const size_t first = candidates.size();
+    const size_t first = candidates.size();  // this round's first slide
     const std::vector<size_t> bases =
         round == 0 ? to_refine(tried, best, c) : std::vector<size_t>{size_t(best.index)};
     for (size_t b : bases) {
@@ -312,11 +350,11 @@ Best refined_best_of(Search& s, const SimState& at, std::vector<ActionChoice>& c
       candidates.insert(candidates.end(), around.begin(), around.end());
     }
     if (candidates.size() == first) break;
-    newest = first;
     const std::vector<ActionChoice> more(candidates.begin() + std::ptrdiff_t(first),
                                          candidates.end());
     try_each(s, at, more, 1, budget, tried);
     best = pick(tried, c);
+    if (static_cast<size_t>(best.index) < first) break;  // no refinement won
   }
   return best;
 }
@@ -334,9 +372,9 @@ ActionChoice expert_candidate(const PerObjectTd3Agent& agent, const SlideEnv& en
 }
 
 void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
-                ActionChoice& choice, std::vector<float>& columns) {
+                ActionChoice& choice, std::vector<float>& columns, LookaheadTally& tally) {
   SlideEnv twin(env.config());
-  Search s{agent, obs, twin, columns};
+  Search s{agent, obs, twin, columns, tally};
   const PerObjectTd3Config& c = agent.config();
   const int depth = c.lookahead_value && !c.lookahead_actions ? c.lookahead_depth : 1;
   const int budget = env.config().task.max_steps - env.steps();
@@ -353,14 +391,15 @@ void look_ahead(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEn
 
 ActionChoice choose_action(PerObjectTd3Agent& agent, ObservationBuilder& obs, const SlideEnv& env,
                            const Exploration& explore, std::mt19937_64& rng,
-                           std::vector<float>& columns) {
+                           std::vector<float>& columns, LookaheadTally* tally) {
   const int n = static_cast<int>(env.states().size());
   columns.resize(static_cast<size_t>(n) * obs.object_dim());
   obs.build(env.scene(), env.states(), columns.data());
   ActionChoice c = agent.act(columns.data(), n, explore, rng, make_act_veto(env, agent));
   const bool greedy = explore.epsilon <= 0 && explore.delta <= 0;
   if (greedy && agent.config().lookahead > 0 && c.object >= 0) {
-    look_ahead(agent, obs, env, c, columns);
+    LookaheadTally unread;
+    look_ahead(agent, obs, env, c, columns, tally ? *tally : unread);
   }
   return c;
 }

@@ -74,6 +74,12 @@ std::string validate_expert_config(const ExpertConfig& c) {
   if (!(c.lateral_step > 1e-4)) return "lateral_step must be > 0.0001 m";
   if (!(c.fallback_distance > 0)) return "fallback_distance must be > 0 m";
   if (!(c.revisit_tolerance >= 0)) return "revisit_tolerance must be >= 0 m";
+  // The cost-to-go never negative: the look-ahead's cut reads step j's
+  // estimate j + h as at least j.
+  if (!(c.short_cost >= 0) || !(c.blocker_cost >= 0) || !(c.target_blocker_cost >= 0) ||
+      !(c.overhang_risk_cost >= 0)) {
+    return "short_cost, blocker_cost, target_blocker_cost and overhang_risk_cost must be >= 0 actions";
+  }
   return "";
 }
 

@@ -147,6 +147,7 @@ void read_agent(const YamlNode& node, TrainSettings& s) {
   read_offsets(r, "lookahead_refine_theta", a.lookahead_refine_theta);
   r.read("lookahead_refine_rounds", a.lookahead_refine_rounds, 1, 16);
   r.read("lookahead_refine_top", a.lookahead_refine_top, 1, 64);
+  r.read("lookahead_cut", a.lookahead_cut);
   r.read("margin_weight", a.margin_weight, closed(0, 100));
   r.read("margin", a.margin, closed(0, 100));
   r.read("bc_demo_unfiltered", a.bc_demo_unfiltered);
@@ -310,6 +311,7 @@ std::string dump_train_settings(const TrainSettings& s) {
     << "\n  lookahead_refine_theta: " << offsets_text(a.lookahead_refine_theta)
     << "\n  lookahead_refine_rounds: " << a.lookahead_refine_rounds
     << "\n  lookahead_refine_top: " << a.lookahead_refine_top
+    << "\n  lookahead_cut: " << (a.lookahead_cut ? "true" : "false")
     << "\n  margin_weight: " << d(a.margin_weight) << "\n  margin: " << d(a.margin)
     << "\n  bc_demo_unfiltered: " << (a.bc_demo_unfiltered ? "true" : "false") << "\n";
   o << "replay:\n  capacity_transitions: " << r.capacity_transitions

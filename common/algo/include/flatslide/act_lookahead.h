@@ -17,9 +17,17 @@
 
 namespace flatslide {
 
-// `columns` is scratch space for the observation (reused across calls).
+// What one choice's look-ahead simulated (the bench, tests).
+struct LookaheadTally {
+  int slides = 0;  // twin slides: the candidates' and their rollouts' steps
+  int cut = 0;     // rollouts stopped by PerObjectTd3Config::lookahead_cut
+};
+
+// `columns` is scratch space for the observation (reused across calls);
+// `tally`, where given, gains what the look-ahead simulated.
 ActionChoice choose_action(PerObjectTd3Agent& agent, ObservationBuilder& observations,
                            const SlideEnv& env, const Exploration& explore,
-                           std::mt19937_64& rng, std::vector<float>& columns);
+                           std::mt19937_64& rng, std::vector<float>& columns,
+                           LookaheadTally* tally = nullptr);
 
 }  // namespace flatslide

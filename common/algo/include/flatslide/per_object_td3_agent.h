@@ -199,6 +199,12 @@ struct PerObjectTd3Config {
   // the next this many - 1 of fewest estimated actions (1: the chosen alone).
   // 2: with three rounds, as above.
   int lookahead_refine_top = 2;
+  // In actions: a candidate's rollout stops once its score can change no
+  // pick (under the best's by more than the slack and under the
+  // lookahead_refine_top-th best so far; its later steps cost at least
+  // their index). Exact: the same choice as without, in fewer twin slides;
+  // off only to measure what it saves (deploy/bench.sh learner).
+  bool lookahead_cut = true;
   // Large-margin loss on the choice of object for demonstration rows (ours
   // beyond the paper, after DQfD; large_margin.h): each critic's loss adds
   // margin_weight * mean over the batch's demonstration rows of
