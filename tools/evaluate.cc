@@ -1,6 +1,8 @@
 // evaluate: scores a saved agent (a trainer checkpoint) or the scripted
 // expert on the evaluation suites. See --help.
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <exception>
 #include <memory>
 #include <string>
@@ -26,6 +28,7 @@ struct Args {
   std::string weights;     // a weights file (weights_file.h) instead of a checkpoint
   std::vector<std::string> suites = {"r3", "r6", "r9", "c3", "c6", "c9"};
   int episodes = 0;        // per suite, 0 = all
+  int from = 0;            // the first scene of each suite scored (0 = the suite's first)
   bool layer_norm = PerObjectTd3Config{}.actor.layer_norm;  // the default agent's
   std::string algo = "ours";
   std::string train_config;  // the run's train.yaml: agent and observation settings
@@ -41,9 +44,12 @@ constexpr const char* kDescription =
     "when the run wrote one) on the suite files deploy/suites/<name>.yaml,\n"
     "or of the scripted expert without --checkpoint. --weights FILE takes the\n"
     "acting networks alone (models/*.weights, tools/export_weights) with the\n"
-    "settings of --train-config (default deploy/config/train.yaml). Prints one line per suite and\n"
-    "a last JSON line with success_<suite> (percent), actions_<suite> (mean over all\n"
-    "episodes) and actions_success_<suite> (mean over the successful ones).";
+    "settings of --train-config (default deploy/config/train.yaml). --from K scores scenes\n"
+    "K, K+1, ... of each suite with the seeds a whole pass gives them, so parts of a suite\n"
+    "scored apart add up to it. Prints one line per suite and a last JSON line with\n"
+    "success_<suite> (percent), actions_<suite> (mean over all episodes),\n"
+    "actions_success_<suite> (mean over the successful ones) and the counts they come\n"
+    "from: episodes_, successes_, action_sum_, success_action_sum_<suite>.";
 
 void declare(cli::Parser& p, Args& a) {
   p.option("--checkpoint", a.checkpoint, "RUN/checkpoint", "the agent; none: the scripted expert");
@@ -55,7 +61,21 @@ void declare(cli::Parser& p, Args& a) {
   p.option("--max-objects", a.max_objects, "N", "the baselines' object slots");
   p.option("--train-config", a.train_config, "RUN/train.yaml", "the agent's settings");
   p.option("--episodes", a.episodes, "N", "episodes per suite, 0 = all");
+  p.option("--from", a.from, "K", "the first scene of each suite scored (0: its first)");
   p.option("--config", a.config, "FILE", "the world").shows_default("deploy/config/default.yaml");
+}
+
+// Scenes from..from+episodes of `suite` (to its end with --episodes 0).
+std::vector<Scene> scenes_of(const Suite& suite, const Args& a, const std::string& name) {
+  if (a.from < 0 || static_cast<size_t>(a.from) >= suite.scenes.size()) {
+    throw std::invalid_argument("--from " + std::to_string(a.from) + ": suite " + name + " has " +
+                                std::to_string(suite.scenes.size()) + " scenes (0.." +
+                                std::to_string(suite.scenes.size() - 1) + ")");
+  }
+  const size_t left = suite.scenes.size() - static_cast<size_t>(a.from);
+  const size_t n = a.episodes > 0 ? std::min(left, static_cast<size_t>(a.episodes)) : left;
+  const auto first = suite.scenes.begin() + a.from;
+  return std::vector<Scene>(first, first + static_cast<std::ptrdiff_t>(n));
 }
 
 int run(const Args& a) {
@@ -99,12 +119,10 @@ int run(const Args& a) {
   std::string json = "{\"policy\": \"" + name + "\"";
   for (const std::string& name : a.suites) {
     const Suite suite = load_suite_file(repository_root() + "/deploy/suites/" + name + ".yaml");
-    std::vector<Scene> scenes = suite.scenes;
-    if (a.episodes > 0 && static_cast<size_t>(a.episodes) < scenes.size()) {
-      scenes.resize(a.episodes);
-    }
-    const EpisodeTally t = agent ? run_agent_episodes(env, *agent, scenes, app.seed)
-                                 : run_episodes(env, expert, scenes, app.seed);
+    const std::vector<Scene> scenes = scenes_of(suite, a, name);
+    const uint64_t seed = app.seed + static_cast<uint64_t>(a.from);  // scene i's seed: seed + i
+    const EpisodeTally t = agent ? run_agent_episodes(env, *agent, scenes, seed)
+                                 : run_episodes(env, expert, scenes, seed);
     const double success = 100.0 * t.success_rate(), mean = t.mean_actions();
     const double mean_success = t.mean_success_actions();
     std::printf(
@@ -112,10 +130,14 @@ int run(const Args& a) {
         "(slid object %d, a target %d), step limits %d\n",
         name.c_str(), t.episodes, success, mean, mean_success, t.falls, t.falls_pushed,
         t.falls_target, t.step_limits);
-    char buf[192];
+    char buf[384];
+    const char* s = name.c_str();
     std::snprintf(buf, sizeof(buf),
-                  ", \"success_%s\": %.1f, \"actions_%s\": %.2f, \"actions_success_%s\": %.2f",
-                  name.c_str(), success, name.c_str(), mean, name.c_str(), mean_success);
+                  ", \"success_%s\": %.1f, \"actions_%s\": %.2f, \"actions_success_%s\": %.2f, "
+                  "\"episodes_%s\": %d, \"successes_%s\": %d, \"action_sum_%s\": %d, "
+                  "\"success_action_sum_%s\": %d",
+                  s, success, s, mean, s, mean_success, s, t.episodes, s, t.successes, s,
+                  t.actions, s, t.success_actions);
     json += buf;
   }
   std::printf("%s}\n", json.c_str());

@@ -15,8 +15,12 @@ import subprocess
 import sys
 import time
 
+import yaml
+
 from configs import write_configs
 import curves
+import scoring
+from scoring import last_json
 
 TICK_S = 5
 TABLE3_SUITES = "r9,c9,n9"
@@ -119,26 +123,38 @@ class Runner:
         return os.path.exists(path) and os.path.getsize(path) > 0
 
     def evaluate(self, run):
-        """Both suites of the run in parallel (one process each)."""
+        """The run's suites in parts on the campaign's cores (scoring.py);
+        eval_<suite>.txt gets each part's lines and the suite's JSON line."""
         run_dir = self.run_dir(run)
-        procs = []
-        for suite in run.suites:
-            out = open(os.path.join(run_dir, f"eval_{suite}.txt"), "w")
-            cmd = [os.path.join(self.build, "tools", "evaluate"),
-                   "--checkpoint", os.path.join(run_dir, "checkpoint"),
-                   "--config", os.path.join(run_dir, "config", "default.yaml"),
-                   "--train-config", os.path.join(run_dir, "config", "train.yaml"),
-                   "--suites", suite, "--episodes", str(self.episodes)]
-            procs.append((suite, subprocess.Popen(cmd, cwd=self.root, stdout=out,
-                                                  stderr=subprocess.STDOUT)))
+        base = [os.path.join(self.build, "tools", "evaluate"),
+                "--checkpoint", os.path.join(run_dir, "checkpoint"),
+                "--config", os.path.join(run_dir, "config", "default.yaml"),
+                "--train-config", os.path.join(run_dir, "config", "train.yaml")]
+        commands = [((suite, first), base + ["--suites", suite, "--from", str(first),
+                                             "--episodes", str(n)],
+                     os.path.join(run_dir, f"eval_{suite}_from{first}.txt"))
+                    for suite, first, n in scoring.parts(run.suites, self.episodes,
+                                                         self.scenes_in)]
+        phase = f"scoring {','.join(run.suites)}"
+        got = scoring.run_parts(commands, self.actors, self.root,
+                                lambda: self.progress(run, phase, 0, 0))
         figures = {}
-        for suite, proc in procs:
-            self.progress(run, f"scoring {','.join(run.suites)}", 0, 0)
-            if proc.wait() != 0:
-                raise RuntimeError(f"run {run.id}: evaluate {suite} failed "
-                                   f"(see {run_dir}/eval_{suite}.txt)")
-            figures.update(last_json(os.path.join(run_dir, f"eval_{suite}.txt")))
+        for suite in run.suites:
+            mine = [(key, log) for key, _, log in commands if key[0] == suite]
+            suite_figures = {"policy": got[mine[0][0]]["policy"],
+                             **scoring.merged(suite, [got[key] for key, _ in mine])}
+            with open(os.path.join(run_dir, f"eval_{suite}.txt"), "w") as out:
+                for _, log in mine:
+                    with open(log) as part:
+                        out.write(part.read())
+                    os.remove(log)
+                out.write(json.dumps(suite_figures) + "\n")
+            figures.update(suite_figures)
         return figures
+
+    def scenes_in(self, suite):
+        with open(os.path.join(self.root, "deploy", "suites", suite + ".yaml")) as f:
+            return len(yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))["scenes"])
 
     def through_bridge(self, run):
         """Table 3 without a robot: the run's weights driven by the robot
@@ -207,11 +223,3 @@ class Runner:
         figures = self.evaluate(run)
         table3 = self.through_bridge(run) if self.bridge_episodes and run.objects == 9 else None
         self.finish(run, figures, commit, table3, (time.time() - scoring_began) / 60)
-
-
-def last_json(path):
-    with open(path) as f:
-        lines = [l for l in f if l.startswith("{")]
-    if not lines:
-        raise RuntimeError(f"{path}: no JSON line")
-    return json.loads(lines[-1])

@@ -14,6 +14,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import configs  # noqa: E402
 import curves  # noqa: E402
 import report  # noqa: E402
+import scoring  # noqa: E402
 from plan import Run, plan  # noqa: E402
 from progress import Progress, scoring_minutes  # noqa: E402
 from runner import Runner  # noqa: E402
@@ -190,6 +191,44 @@ class ReportTest(unittest.TestCase):
         self.assertEqual(report.cell(runs[:1], "actions_success_r9"), "no success")
         self.assertEqual(report.cell(runs, "actions_r9"), "4.0 ±3.0 (n=2)")
         self.assertEqual(report.cell([], "actions_success_r9"), "-")
+
+
+class ScoringTest(unittest.TestCase):
+    def test_parts_cover_each_suite_once_interleaved(self):
+        parts = scoring.parts(["r9", "c9"], 100, lambda suite: 100)
+        self.assertEqual(parts[:4], [("r9", 0, 25), ("c9", 0, 25), ("r9", 25, 25), ("c9", 25, 25)])
+        for suite in ("r9", "c9"):
+            mine = [(first, n) for s, first, n in parts if s == suite]
+            self.assertEqual(sum(n for _, n in mine), 100)
+            self.assertEqual([first for first, _ in mine], [0, 25, 50, 75])
+        # fewer scenes than asked, and fewer than parts
+        self.assertEqual(scoring.parts(["n9"], 100, lambda suite: 10)[-1], ("n9", 7, 3))
+        self.assertEqual(scoring.parts(["r3"], 2, lambda suite: 100), [("r3", 0, 1), ("r3", 1, 1)])
+
+    def test_merged_parts_read_as_one_pass(self):
+        def part(n, wins, actions, win_actions):
+            return {"episodes_c9": n, "successes_c9": wins, "action_sum_c9": actions,
+                    "success_action_sum_c9": win_actions}
+        got = scoring.merged("c9", [part(25, 24, 170, 150), part(25, 25, 160, 160),
+                                    part(25, 23, 181, 140), part(25, 25, 150, 150)])
+        # 97 of 100 succeeded in 600 of 661 actions: evaluate prints 97.0, 6.61, 6.19
+        self.assertEqual(got["success_c9"], 97.0)
+        self.assertEqual(got["actions_c9"], 6.61)
+        self.assertEqual(got["actions_success_c9"], 6.19)
+        self.assertEqual(got["episodes_c9"], 100)
+        none = scoring.merged("c9", [part(3, 0, 3, 0)])
+        self.assertEqual((none["success_c9"], none["actions_success_c9"]), (0.0, 0.0))
+
+    def test_a_failed_part_names_its_log_and_starts_no_more(self):
+        with tempfile.TemporaryDirectory() as d:
+            ok = [sys.executable, "-c", "print('{\"x\": 1}')"]
+            bad = [sys.executable, "-c", "import sys; sys.exit(3)"]
+            logs = [os.path.join(d, f"{i}.txt") for i in range(3)]
+            got = scoring.run_parts([("a", ok, logs[0]), ("b", ok, logs[1])], 2, d)
+            self.assertEqual(got, {"a": {"x": 1}, "b": {"x": 1}})
+            with self.assertRaisesRegex(RuntimeError, "1.txt"):
+                scoring.run_parts([("a", bad, logs[1]), ("b", ok, logs[2])], 1, d)
+            self.assertFalse(os.path.exists(logs[2]))
 
 
 class ProgressTest(unittest.TestCase):

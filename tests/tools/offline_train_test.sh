@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # offline_train on a demonstration file of 4 episodes made by record_demos:
-# it reads the file, trains, scores, and writes what evaluate reads back; a
+# it reads the file, trains, scores, and writes what evaluate reads back
+# (whose parts of a suite, --from, add up to the whole); a
 # demonstration file that does not match the settings is a clear error.
 #   tests/tools/offline_train_test.sh BUILD_DIR
 set -uo pipefail
@@ -24,6 +25,25 @@ grep -q '"type":"update"' "$dir/out/metrics.jsonl" || fail "no update line in me
   >"$dir/eval.log" 2>&1 || fail "evaluate could not score the checkpoint: $(tail -3 "$dir/eval.log")"
 grep -q "agent settings from $dir/out/train.yaml" "$dir/eval.log" \
   || fail "evaluate did not read offline_train's train.yaml"
+# Parts of a suite scored apart (--from) add up to the whole pass.
+for part in "0 4" "0 2" "2 2"; do
+  set -- $part
+  "$build/tools/evaluate" --checkpoint "$dir/out/checkpoint" --suites r3 --from "$1" --episodes "$2" \
+    2>/dev/null | tail -n 1 >"$dir/part_$1_$2.json" || fail "evaluate --from $1 --episodes $2 failed"
+done
+/usr/bin/python3 - "$dir" <<'PY' || fail "the parts of r3 do not add up to the whole"
+import json, sys
+d = sys.argv[1]
+whole, a, b = (json.load(open(f"{d}/part_{p}.json")) for p in ("0_4", "0_2", "2_2"))
+keys = ("episodes_r3", "successes_r3", "action_sum_r3", "success_action_sum_r3")
+assert whole["episodes_r3"] == 4, whole
+assert all(whole[k] == a[k] + b[k] for k in keys), (whole, a, b)
+PY
+if "$build/tools/evaluate" --checkpoint "$dir/out/checkpoint" --suites r3 --from 100 \
+  >"$dir/from.log" 2>&1; then
+  fail "evaluate --from 100 scored a suite of 100 scenes"
+fi
+grep -q "suite r3 has 100 scenes" "$dir/from.log" || fail "--from 100's error does not name the suite"
 cat >"$dir/other.yaml" <<YAML
 replay: {demo_episodes: 5, demo_file: "$dir/b_d.replay"}
 YAML
