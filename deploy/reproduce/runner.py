@@ -166,11 +166,17 @@ class Runner:
         if not os.path.isdir(checkpoint):
             raise RuntimeError(f"run {run.id}: Table 3 needs its checkpoint, which is gone "
                                f"({checkpoint}); remove {self.result_path(run)} to train it again")
-        world = ["--config", os.path.join(run_dir, "config", "default.yaml")]
+        # The run's own settings, so that an edit of deploy/config/ while a
+        # campaign runs changes none of its runs.
+        config = os.path.join(run_dir, "config")
+        world = ["--config", os.path.join(config, "default.yaml"),
+                 "--train-config", os.path.join(config, "train.yaml")]
         n = str(self.bridge_episodes)
         jobs = {
             "bridge": [os.path.join(self.build, "robot_bridge", "robot_bridge"), "--sim", "1",
-                       "--checkpoint", checkpoint, *world, "--suites", TABLE3_SUITES,
+                       "--checkpoint", checkpoint, *world,
+                       "--cluster-config", os.path.join(config, "cluster.yaml"),
+                       "--suites", TABLE3_SUITES,
                        "--episodes", n, "--pictures", "0",
                        "--run-dir", os.path.join(run_dir, "table3")],
             "evaluator": [os.path.join(self.build, "tools", "evaluate"), "--checkpoint", checkpoint,
