@@ -56,7 +56,7 @@ def run_parts(commands, processes, cwd, on_tick=None):
     pending, running, failed, figures = list(commands), [], [], {}
     reported = 0.0
     while pending or running:
-        while pending and not failed and len(running) < processes:
+        while pending and len(running) < processes:
             name, argv, log = pending.pop(0)
             with open(log, "w") as out:
                 proc = subprocess.Popen(argv, cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
@@ -70,10 +70,9 @@ def run_parts(commands, processes, cwd, on_tick=None):
             name, log, proc = entry
             if proc.returncode != 0:
                 failed.append(log)
+                pending.clear()  # nothing more starts
             else:
                 figures[name] = last_json(log)
-        if failed and not running:
-            break
     if failed:
         raise RuntimeError("tools/evaluate failed (see " + ", ".join(failed) + ")")
     return figures
