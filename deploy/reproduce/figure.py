@@ -9,6 +9,7 @@ from matplotlib import ticker  # noqa: E402
 from plan import BASELINES, METHOD_NAMES  # noqa: E402
 
 MARKERS = ("o", "s", "^", "D", "v", "P")
+GRID_POINTS = 40  # where a mean over seeds is drawn
 
 
 def groups(results):
@@ -25,7 +26,7 @@ def groups(results):
     return out
 
 
-def mean_band(curves, x_key, y_key, points=40):
+def mean_band(curves, x_key, y_key, points=GRID_POINTS):
     """Mean and min/max of the curves on a common grid up to the shortest."""
     end = min(c[-1][x_key] for c in curves)
     grid = [end * i / (points - 1) for i in range(points)]
@@ -50,8 +51,9 @@ def fig4(results, path, suite="r6"):
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
     y_key = "success_" + suite
     for i, (label, curves) in enumerate(groups(results).items()):
-        style = dict(color=plt.cm.tab10(i), marker=MARKERS[i % len(MARKERS)], markevery=6,
-                     markersize=5, label=label)
+        points = len(curves[0]) if len(curves) == 1 else GRID_POINTS
+        style = dict(color=plt.cm.tab10(i), marker=MARKERS[i % len(MARKERS)],
+                     markevery=max(1, points // 6), markersize=5, label=label)
         for ax, x_key in zip(axes, ("env_steps", "minutes")):
             if len(curves) == 1:
                 c = curves[0]
@@ -67,7 +69,7 @@ def fig4(results, path, suite="r6"):
     axes[0].xaxis.set_major_formatter(
         ticker.FuncFormatter(lambda v, _: "0" if v == 0 else f"{v / 1000:g}k"))
     for ax in axes:
-        ax.set_ylim(0, 100)
+        ax.set_ylim(-3, 100)  # a curve at 0% drawn above the axis, not hidden by it
         ax.xaxis.set_major_locator(ticker.MaxNLocator(6, steps=[1, 2, 5, 10]))
         ax.yaxis.set_major_locator(ticker.MultipleLocator(20))
         ax.grid(alpha=0.3)
